@@ -1,0 +1,8 @@
+file(GLOB CADSEG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${CADSEG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE cadseg benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}")
+endforeach()

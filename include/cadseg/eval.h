@@ -1,0 +1,23 @@
+// Scores of a segmentation against ground truth, as ../shared/data/README.md
+// defines them (and ../shared/tools/score.py computes them).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cadseg {
+
+struct Scores {
+  double seg_miou = 0, recall80 = 0, precision80 = 0, type_acc = 0, rand_index = 0;
+  size_t n_gt = 0, n_pred = 0;
+  double seg_miou_area = 0, unassigned_area = 0, total_area = 0;
+  size_t triangles = 0;
+};
+
+// gt_ids >= 0; pred ids < 0 are unassigned. Types compared as strings.
+// areas: per-triangle areas. Throws cadseg::Error on mismatched sizes.
+Scores score(const std::vector<int64_t>& gt_ids, const std::vector<std::string>& gt_types,
+             const std::vector<int64_t>& pred_ids, const std::vector<std::string>& pred_types,
+             const std::vector<double>& areas);
+
+}  // namespace cadseg

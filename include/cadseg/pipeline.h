@@ -1,0 +1,51 @@
+// The whole method: §3 split -> §4 sparse -> §5 dense -> typing. Only
+// src/pipeline.cpp knows the stage order.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cadseg/dense.h"
+#include "cadseg/mesh.h"
+#include "cadseg/segmentation.h"
+#include "cadseg/sparse.h"
+#include "cadseg/split.h"
+#include "cadseg/typing.h"
+
+namespace cadseg {
+
+struct PipelineParams {
+  SplitParams split;
+  SparseParams sparse;
+  CurvatureParams curvature;
+  MeanShiftParams meanshift;
+  TypingParams typing;
+  int threads = 0;  // 0 = all cores; output identical for any count
+};
+
+// Paper Tables 1 and 2.
+struct PipelineStats {
+  size_t f = 0;       // faces
+  size_t f_d = 0;     // faces in the dense region
+  size_t r_s = 0;     // sparse regions
+  size_t r_d = 0;     // dense regions isolated by the sparse regions (connected dense groups)
+  size_t n_f = 0;     // dense faces segmented by mean shift
+  double T_c = 0, T_s = 0, T_u = 0, T_m = 0, T_typing = 0;  // seconds
+};
+
+struct Segmentation {
+  std::vector<int32_t> region_of_face;  // per input face: region id or -1
+  std::vector<Region> regions;          // fits and areas in the input's units
+  std::vector<std::vector<uint32_t>> neighbours;  // per region, adjacent region ids
+  std::vector<uint8_t> dense;           // §3 result per face
+  PipelineStats stats;
+};
+
+// progress(stage name, fraction 0..1) may be empty.
+using Progress = std::function<void(const char*, double)>;
+
+// mesh: welded, in input units. Throws cadseg::Error on bad parameters.
+Segmentation segment(const Mesh& mesh, const PipelineParams& params = {}, const Progress& progress = {});
+
+}  // namespace cadseg

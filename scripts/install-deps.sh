@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of cadseg from Debian's packages.
+# Safe to run more than once; needs root (or sudo).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+PKGS=(
+  build-essential cmake ninja-build pkg-config git python3
+  libeigen3-dev          # least-squares fits, small dense linear algebra
+  libnanoflann-dev       # k-d tree for mean-shift neighbourhoods (paper 5.2)
+  libcli11-dev           # command-line parsing
+  nlohmann-json3-dev     # JSON reports and parameter files
+  libfmt-dev             # formatting of reports and messages
+  libtbb-dev             # deterministic parallel loops
+  libcpp-httplib-dev     # the `cadseg view` local web server
+  libtinyobjloader-dev   # OBJ reader
+  libgtest-dev libgmock-dev  # unit tests
+  libbenchmark-dev       # benchmarks
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev
+  libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
+  clang libclang-rt-14-dev  # libFuzzer and sanitizers
+)
+if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then echo "install-deps: all packages present"; exit 0; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE CADSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT TARGET cadseg_step)
+  list(FILTER CADSEG_TEST_SOURCES EXCLUDE REGEX "/step/")
+endif()
+add_executable(cadseg_tests ${CADSEG_TEST_SOURCES})
+target_include_directories(cadseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cadseg_tests PRIVATE cadseg GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+if(TARGET cadseg_step)
+  target_link_libraries(cadseg_tests PRIVATE cadseg_step)
+endif()
+target_compile_definitions(cadseg_tests PRIVATE
+  CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}"
+  CADSEG_BINARY="$<TARGET_FILE:cadseg_cli>")
+add_dependencies(cadseg_tests cadseg_cli)
+gtest_discover_tests(cadseg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
