@@ -1,0 +1,42 @@
+// Shared CLI helpers: the verb registry and mesh loading.
+#include <iostream>
+
+#include "cadseg/error.h"
+#include "cadseg/io.h"
+#include "cadseg/weld.h"
+#include "cli.h"
+
+namespace cadseg::cli {
+
+std::vector<Command>& registry() {
+  static std::vector<Command> r;
+  return r;
+}
+
+void addMeshInput(CLI::App* cmd, MeshInputOptions& opt) {
+  cmd->add_option("MESH", opt.path, "Input mesh: STL (binary or ASCII), OBJ, PLY or OFF")->required();
+  cmd->add_option("--weld-tolerance", opt.weld_tolerance,
+                  "Weld vertices closer than this fraction of the bounding box's longest edge "
+                  "(default 0: exact position match, as CAD exporters write shared vertices)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-triangles", opt.max_triangles, "Refuse inputs with more triangles than this")
+      ->capture_default_str();
+}
+
+LoadedMesh loadMesh(const MeshInputOptions& opt) {
+  ReadOptions ro;
+  ro.max_triangles = opt.max_triangles;
+  ReadResult r = readMesh(opt.path, ro);
+  WeldParams wp;
+  wp.tolerance = opt.weld_tolerance;
+  LoadedMesh out;
+  out.mesh = weld(r.mesh, wp).mesh;
+  out.warnings = std::move(r.warnings);
+  out.format = toString(r.format);
+  for (const auto& w : out.warnings) warn(w);
+  return out;
+}
+
+void warn(const std::string& msg) { std::cerr << "cadseg: warning: " << msg << "\n"; }
+
+}  // namespace cadseg::cli

@@ -1,0 +1,44 @@
+// `cadseg` entry point: dispatches to the verbs registered by cmd_*.cpp and
+// turns a cadseg::Error into one message on stderr and exit code 2.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "cadseg/error.h"
+#include "cli.h"
+
+int main(int argc, char** argv) {
+  using namespace cadseg::cli;
+  CLI::App app{"cadseg — segment CAD triangle meshes into planes, cylinders, cones and blend regions\n"
+               "(Xiao, Lin, Xian, Gao: CAD mesh model segmentation by clustering, 2011, and beyond).\n"
+               "Run `cadseg VERB --help` for each verb's options."};
+  app.set_version_flag("--version", std::string("cadseg ") + CADSEG_VERSION);
+  app.require_subcommand(1);
+  auto& cmds = registry();
+  std::stable_sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.order < b.order; });
+  std::map<CLI::App*, const Command*> chosen;
+  for (const Command& c : cmds) chosen[c.setup(app)] = &c;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; usage errors exit 2 with CLI11's message.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, cmd] : chosen)
+      if (sub->parsed()) return cmd->run();
+  } catch (const cadseg::Error& e) {
+    std::cerr << "cadseg: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "cadseg: error: out of memory; the input is too large for this machine "
+                 "(try --max-triangles to refuse such files early)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cadseg: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}
