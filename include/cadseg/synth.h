@@ -70,6 +70,11 @@ Fixture steppedShaft(double r1 = 20, double l1 = 30, double r2 = 12, double l2 =
 // orientation (a spherical cavity; signed volume < 0).
 Fixture sphere(double R = 10, double edge = 0, bool concave = false);
 
+// Capsule: cylinder of radius R, length L (axis z, z in [0, L]) closed by
+// two hemispheres (sphere patches tangent to the cylinder), each made of four
+// octants with m subdivisions per edge: 1 cylinder + 2 sphere segments.
+Fixture capsule(double R = 10, double L = 30, int m = 16);
+
 // Full torus (centre origin, axis z), major radius R, minor r, edge length
 // about `edge` (default 0.1 r): one torus segment. concave: flipped.
 Fixture torus(double R = 30, double r = 10, double edge = 0, bool concave = false);

@@ -71,6 +71,25 @@ std::vector<Vec3> circle(const Vec3& c, const Vec3& u, const Vec3& v, double r, 
   return pts;
 }
 
+Vec3 octantPoint(const Vec3& C, double R, const int s[3], const int w[3]) {
+  const Vec3 W{s[0] * static_cast<double>(w[0]) + 0.0, s[1] * static_cast<double>(w[1]) + 0.0,
+               s[2] * static_cast<double>(w[2]) + 0.0};
+  return C + normalized(W) * R;
+}
+
+void octantPatch(Builder& b, int face, const Vec3& C, double R, const int s[3], int m) {
+  for (int u = 0; u < m; ++u)
+    for (int v = 0; u + v < m; ++v) {
+      const int w0 = m - u - v;
+      const int A[3] = {w0, u, v}, B[3] = {w0 - 1, u + 1, v}, Cc[3] = {w0 - 1, u, v + 1};
+      b.tri(face, octantPoint(C, R, s, A), octantPoint(C, R, s, B), octantPoint(C, R, s, Cc));
+      if (u + v + 1 < m) {
+        const int D[3] = {w0 - 2, u + 1, v + 1};
+        b.tri(face, octantPoint(C, R, s, B), octantPoint(C, R, s, D), octantPoint(C, R, s, Cc));
+      }
+    }
+}
+
 // ---------------------------------------------------------------- triangulator
 
 namespace {

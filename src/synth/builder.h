@@ -75,6 +75,14 @@ std::vector<Vec3> circle(const Vec3& c, const Vec3& u, const Vec3& v, double r, 
 // Two unit vectors completing n to a right-handed frame (u, v, n).
 void frame(const Vec3& n, Vec3& u, Vec3& v);
 
+// Point C + R normalize(sum_j s_j w_j e_j) of the sphere octant with signs
+// s (+-1 per axis), integer weights w: fillets, corner patches and capsule
+// ends built from it agree bit for bit on shared boundaries.
+Vec3 octantPoint(const Vec3& C, double R, const int s[3], const int w[3]);
+// The octant with signs s of the sphere (C, R), m subdivisions per edge:
+// m^2 small near-regular triangles on `face`.
+void octantPatch(Builder& b, int face, const Vec3& C, double R, const int s[3], int m);
+
 Primitive planePrim(const Vec3& normal, const Vec3& point);
 Primitive cylinderPrim(const Vec3& point, const Vec3& axis, double r);
 Primitive conePrim(const Vec3& apex, const Vec3& axis, double half_angle);

@@ -101,6 +101,8 @@ const std::vector<FixtureEntry>& fixtureCatalog() {
     c.push_back({"sphere", "sphere R10, edge 0.1 R (1 sphere)", [] { return sphere(); }});
     c.push_back({"sphere_concave", "sphere R10 oriented inwards (a cavity; negative volume)",
                  [] { return sphere(10, 0, true); }});
+    c.push_back({"capsule", "cylinder R10 L30 with hemispherical ends (1 cylinder + 2 sphere patches, tangent)",
+                 [] { return capsule(); }});
     c.push_back({"torus", "torus R30 r10, edge 0.1 r (1 torus)", [] { return torus(); }});
     c.push_back({"torus_concave", "torus R30 r10 oriented inwards (negative volume)",
                  [] { return torus(30, 10, 0, true); }});

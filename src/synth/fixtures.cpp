@@ -210,6 +210,39 @@ Fixture torus(double R, double r, double edge, bool concave) {
   return b.finish(concave ? "torus_concave" : "torus");
 }
 
+Fixture capsule(double R, double L, int m) {
+  require(R > 0 && L > 0 && m >= 1, "capsule needs R > 0, L > 0, m >= 1");
+  const Vec3 cb{0, 0, 0}, ct{0, 0, L};
+  // Equator rings from the octant parametrization (4 m points, CCW).
+  const int qs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+  auto ring = [&](const Vec3& C, int sz) {
+    std::vector<Vec3> r;
+    for (int q = 0; q < 4; ++q)
+      for (int k = 0; k < m; ++k) {
+        const int s[3] = {qs[q][0], qs[q][1], sz};
+        // Quadrants 0 and 2 run x -> y, quadrants 1 and 3 y -> x.
+        const int w[3] = {q % 2 == 0 ? m - k : k, q % 2 == 0 ? k : m - k, 0};
+        r.push_back(octantPoint(C, R, s, w));
+      }
+    return r;
+  };
+  Builder b;
+  const int sb = b.surface(spherePrim(cb, R), 2 * kPi * R * R);
+  const int fb = b.face(sb, +1);
+  for (const auto& q : qs) {
+    const int s[3] = {q[0], q[1], -1};
+    octantPatch(b, fb, cb, R, s, m);
+  }
+  wall(b, b.surface(cylinderPrim(cb, kZ, R), 2 * kPi * R * L), +1, {ring(cb, -1), ring(ct, 1)});
+  const int st = b.surface(spherePrim(ct, R), 2 * kPi * R * R);
+  const int ft = b.face(st, +1);
+  for (const auto& q : qs) {
+    const int s[3] = {q[0], q[1], 1};
+    octantPatch(b, ft, ct, R, s, m);
+  }
+  return b.finish("capsule");
+}
+
 // ------------------------------------------------------------------ plates
 
 PlateParams scalePlateParams() {
@@ -441,13 +474,7 @@ Fixture filletedBlock(const FilletBlockParams& p) {
   for (int a = 0; a < 3; ++a) nal[a] = std::max(1, static_cast<int>(std::ceil((L[a] - 2 * R) / h)));
   auto cc = [&](int a, int s) { return s < 0 ? R : L[a] - R; };          // corner centre coordinate
   auto along = [&](int a, int i) { return lerpAt(R, L[a] - R, i, nal[a]); };
-  // Blend point: centre + R * normalize(sum_j s_j w_j e_j) with integer
-  // weights, so fillets and corner patches agree bit for bit.
-  auto blend = [&](const Vec3& C, const int s[3], const int w[3]) {
-    const Vec3 W{s[0] * static_cast<double>(w[0]) + 0.0, s[1] * static_cast<double>(w[1]) + 0.0,
-                 s[2] * static_cast<double>(w[2]) + 0.0};
-    return C + normalized(W) * R;
-  };
+  auto blend = [&](const Vec3& C, const int s[3], const int w[3]) { return octantPoint(C, R, s, w); };
 
   Builder b;
   // Plane faces first (ids 0..5: -x +x -y +y -z +z); triangulated at the end.
@@ -501,17 +528,7 @@ Fixture filletedBlock(const FilletBlockParams& p) {
         const int s[3] = {s0, s1, s2};
         const Vec3 C{cc(0, s0), cc(1, s1), cc(2, s2)};
         const int cs = b.surface(spherePrim(C, R), 0.5 * kPi * R * R);
-        const int cf = b.face(cs, +1);
-        for (int u = 0; u < m; ++u)
-          for (int v = 0; u + v < m; ++v) {
-            const int w0 = m - u - v;
-            const int A[3] = {w0, u, v}, B[3] = {w0 - 1, u + 1, v}, Cc[3] = {w0 - 1, u, v + 1};
-            b.tri(cf, blend(C, s, A), blend(C, s, B), blend(C, s, Cc));
-            if (u + v + 1 < m) {
-              const int D[3] = {w0 - 2, u + 1, v + 1};
-              b.tri(cf, blend(C, s, B), blend(C, s, D), blend(C, s, Cc));
-            }
-          }
+        octantPatch(b, b.face(cs, +1), C, R, s, m);
       }
   // Boss (cylinder, torus fillet, top plane) and countersunk hole.
   std::vector<std::vector<Vec3>> top_holes, bottom_holes;

@@ -308,6 +308,14 @@ TEST(Synth, SphereAndTorus) {
 // Cell corners inside the top and bottom faces of a holes_x x holes_y plate.
 size_t cellCorners(const PlateParams& p) { return 2u * (p.holes_x - 1) * (p.holes_y - 1); }
 
+TEST(Synth, CapsuleSpherePatches) {
+  const Fixture f = capsule();
+  checkFixture(f);
+  auto c = typeCounts(f);
+  EXPECT_EQ(c[ST::Sphere], 2);
+  EXPECT_EQ(c[ST::Cylinder], 1);
+}
+
 TEST(Synth, PlateWithHoles) {
   const Fixture f = plateWithHoles();
   checkFixture(f, 1, 0.03, cellCorners(PlateParams{}));
