@@ -13,13 +13,16 @@ struct WeldParams {
   double tolerance = 0.0;  // relative to the bounding box's longest edge; 0 = exact
 };
 
+inline constexpr uint32_t kNoVertex = 0xFFFFFFFFu;  // vertex_map entry of an unused input vertex
+
 struct WeldResult {
   Mesh mesh;                        // same triangles, in the same order
   std::vector<uint32_t> vertex_map; // input vertex -> welded vertex
 };
 
-// Welded vertices are numbered by first use in the input vertex order; the
-// kept position is that of the first input vertex of the group. Throws
+// Welded vertices are numbered by first use in triangle order (unused input
+// vertices are dropped, map kNoVertex); the kept position is that of the
+// first used input vertex of the group. Throws
 // cadseg::Error on a negative or non-finite tolerance.
 WeldResult weld(const Mesh& in, const WeldParams& params = {});
 

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Builds cadseg (Release) and runs the whole test suite. This is the
+# README's test command and what CI runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+BUILD=${BUILD_DIR:-build}
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CADSEG_CMAKE_ARGS:-}
+cmake --build "$BUILD" -j"$(nproc)"
+ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
