@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Segments every model of the shared data with default parameters and scores
+# it: one row per model, then the means per folder.
+# usage: bench/quality.sh [BUILD_DIR] [FOLDER...]   (folders: real synth genuine)
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=${1:-$HERE/build}
+shift || true
+FOLDERS=("$@")
+[ ${#FOLDERS[@]} -gt 0 ] || FOLDERS=(real synth genuine)
+DATA=${CADSEG_DATA:-$HERE/../shared/data}
+CADSEG="$BUILD/cadseg"
+[ -x "$CADSEG" ] || { echo "quality.sh: $CADSEG not built" >&2; exit 2; }
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+for folder in "${FOLDERS[@]}"; do
+  rows="$OUT/$folder.tsv"
+  : >"$rows"
+  for gt in "$DATA/$folder"/*.gt.txt; do
+    name=$(basename "$gt" .gt.txt)
+    mesh="$DATA/$folder/$name.stl"
+    t0=$EPOCHREALTIME
+    if ! "$CADSEG" segment "$mesh" -o "$OUT/$name" --quiet 2>"$OUT/$name.err"; then
+      echo "$folder/$name: segment failed: $(cat "$OUT/$name.err")" >&2
+      continue
+    fi
+    t1=$EPOCHREALTIME
+    js=$("$CADSEG" eval "$gt" "$OUT/$name.pred.txt" "$mesh" --json)
+    printf '%s\t%s\t%s\n' "$name" "$t0 $t1" "$js" >>"$rows"
+  done
+  python3 - "$folder" "$rows" <<'PY'
+import json, sys
+folder, path = sys.argv[1], sys.argv[2]
+rows = []
+for line in open(path):
+    name, t, js = line.rstrip("\n").split("\t", 2)
+    t0, t1 = map(float, t.split())
+    rows.append((name, t1 - t0, json.loads(js)))
+keys = ["seg_miou", "type_acc", "recall80", "precision80", "rand_index", "n_gt", "n_pred"]
+w = max([len(n) for n, _, _ in rows] + [10])
+print("== %s" % folder)
+print("%-*s " % (w, "model") + " ".join("%11s" % k for k in keys) + "     time_s")
+for name, t, r in rows:
+    print("%-*s " % (w, name) + " ".join(("%11.4f" % r[k]) if isinstance(r[k], float) else ("%11d" % r[k]) for k in keys) + "  %9.3f" % t)
+if rows:
+    print("%-*s " % (w, "MEAN") + " ".join("%11.4f" % (sum(r[k] for _, _, r in rows) / len(rows)) for k in keys)
+          + "  %9.3f" % (sum(t for _, t, _ in rows) / len(rows)))
+    worst = sorted(rows, key=lambda x: x[2]["seg_miou"])[:5]
+    print("worst seg_miou: " + ", ".join("%s %.3f" % (n, r["seg_miou"]) for n, _, r in worst))
+print("models: %d" % len(rows))
+PY
+done

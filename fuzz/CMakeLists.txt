@@ -1,0 +1,8 @@
+# libFuzzer targets (configure with CXX=clang++ -DCADSEG_FUZZ=ON).
+file(GLOB CADSEG_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${CADSEG_FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE cadseg)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
