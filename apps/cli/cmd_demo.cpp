@@ -1,9 +1,7 @@
 // `cadseg demo`: writes a built-in analytic CAD part (src/synth) as a binary
 // STL plus its exact per-triangle ground truth (`.gt.txt`, format of
 // ../shared/data/README.md). Issue 2 item 6.
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -22,38 +20,6 @@ struct DemoOptions {
 };
 DemoOptions g_opt;
 
-// Temporary binary STL writer until io.h's writeStlBinary lands on main:
-// temp file + rename, so a failure leaves no half-written file.
-void writeStl(const std::string& path, const Mesh& m) {
-  std::string buf(84 + 50 * m.numFaces(), '\0');
-  const char header[] = "cadseg demo";
-  std::memcpy(buf.data(), header, sizeof header - 1);
-  const uint32_t n = static_cast<uint32_t>(m.numFaces());
-  std::memcpy(buf.data() + 80, &n, 4);
-  char* p = buf.data() + 84;
-  for (size_t f = 0; f < m.numFaces(); ++f, p += 50) {
-    const Vec3 nr = faceNormal(m, f);
-    float v[12] = {float(nr.x), float(nr.y), float(nr.z)};
-    for (int c = 0; c < 3; ++c) {
-      const Vec3& q = m.corner(f, c);
-      v[3 + 3 * c] = float(q.x);
-      v[4 + 3 * c] = float(q.y);
-      v[5 + 3 * c] = float(q.z);
-    }
-    std::memcpy(p, v, 48);
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw Error("cannot write '" + path + "': check that the folder is writable");
-    o.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-    if (!o) throw Error("writing '" + path + "' failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
-}
-
 int runDemo() {
   const auto& cat = fixtureCatalog();
   if (g_opt.list) {
@@ -68,7 +34,7 @@ int runDemo() {
   if (ec) throw Error("demo: cannot create output folder '" + g_opt.out + "': " + ec.message());
   const std::string stl = (std::filesystem::path(g_opt.out) / (name + ".stl")).string();
   const std::string gt = (std::filesystem::path(g_opt.out) / (name + ".gt.txt")).string();
-  writeStl(stl, f.mesh);
+  writeStlBinary(stl, f.mesh);
   writeGroundTruth(gt, f);
   std::map<std::string, int> by_type;
   const char* names[] = {"plane", "cylinder", "cone", "sphere", "torus", "freeform"};

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "cadseg/error.h"
 
@@ -252,38 +254,130 @@ std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<P2>& outer,
   }
   std::vector<std::array<int, 3>> out;
   out.reserve(n);
-  size_t remaining = n, cur = 0, stall = 0;
+  // Shape of a triangle: 4 sqrt(3) area / sum of squared edges (1 for an
+  // equilateral one, about sqrt(3) x the smallest angle for slender ones).
+  auto quality = [&](const P2& a, const P2& b, const P2& c) {
+    const double e2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (c.x - b.x) * (c.x - b.x) +
+                      (c.y - b.y) * (c.y - b.y) + (a.x - c.x) * (a.x - c.x) + (a.y - c.y) * (a.y - c.y);
+    return 2 * std::sqrt(3.0) * cross2(a, b, c) / e2;
+  };
+  // Fans of slender triangles are what CAD exporters write, but an ear
+  // whose smallest angle is below ~0.3 degrees is clipped only when a full
+  // pass finds nothing better.
+  constexpr double kGoodEar = 0.01;
+  size_t remaining = n, cur = 0, stall = 0, best = n;
+  double best_q = -1;
   auto P = [&](size_t i) -> const P2& { return pts[seq[i]]; };
+  auto isEar = [&](size_t i) {
+    const size_t a = prev[i], c = next[i];
+    if (!t.convex(P(a), P(i), P(c))) return false;
+    for (size_t k = next[c]; k != a; k = next[k]) {
+      const P2& p = P(k);
+      if (same(p, P(a)) || same(p, P(i)) || same(p, P(c))) continue;
+      if (t.inTriangle(p, P(a), P(i), P(c))) return false;
+    }
+    return true;
+  };
   while (remaining > 3) {
-    const size_t a = prev[cur], c = next[cur];
-    bool ear = t.convex(P(a), P(cur), P(c));
-    if (ear) {
-      for (size_t k = next[c]; k != a; k = next[k]) {
-        const P2& p = P(k);
-        if (same(p, P(a)) || same(p, P(cur)) || same(p, P(c))) continue;
-        if (t.inTriangle(p, P(a), P(cur), P(c))) {
-          ear = false;
-          break;
-        }
+    size_t clip = n;
+    if (isEar(cur)) {
+      const double q = quality(P(prev[cur]), P(cur), P(next[cur]));
+      if (q >= kGoodEar) {
+        clip = cur;
+      } else if (q > best_q) {
+        best_q = q;
+        best = cur;
       }
     }
-    if (ear) {
-      out.push_back({seq[a], seq[cur], seq[c]});
-      next[a] = c;
-      prev[c] = a;
-      --remaining;
-      cur = c;
-      stall = 0;
-    } else {
-      cur = c;
-      if (++stall > 2 * remaining)
+    if (clip == n && ++stall > remaining) {
+      if (best == n)
         throw Error("fixture triangulation: no ear found (the face polygon is not simple; internal error)");
+      clip = best;
     }
+    if (clip == n) {
+      cur = next[cur];
+      continue;
+    }
+    const size_t a = prev[clip], c = next[clip];
+    out.push_back({seq[a], seq[clip], seq[c]});
+    next[a] = c;
+    prev[c] = a;
+    --remaining;
+    cur = c;
+    stall = 0;
+    best = n;
+    best_q = -1;
   }
   const size_t a = prev[cur], c = next[cur];
   if (!t.convex(P(a), P(cur), P(c)))
     throw Error("fixture triangulation: degenerate last triangle (internal error)");
   out.push_back({seq[a], seq[cur], seq[c]});
+
+  // Lawson flips towards the constrained Delaunay triangulation of the
+  // boundary vertices (what OCCT's mesher writes on planar faces): same
+  // vertices, better shaped triangles. Polygon edges are never flipped.
+  auto key = [](int u, int v) {
+    return (static_cast<uint64_t>(std::min(u, v)) << 32) | static_cast<uint32_t>(std::max(u, v));
+  };
+  std::unordered_map<uint64_t, std::array<int, 2>> edge_tris;
+  edge_tris.reserve(out.size() * 2);
+  for (size_t ti = 0; ti < out.size(); ++ti)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, ins] = edge_tris.try_emplace(key(out[ti][k], out[ti][(k + 1) % 3]), std::array<int, 2>{-1, -1});
+      (it->second[0] < 0 ? it->second[0] : it->second[1]) = static_cast<int>(ti);
+    }
+  std::unordered_set<uint64_t> fixed;
+  for (size_t i = 0; i < seq.size(); ++i) fixed.insert(key(seq[i], seq[(i + 1) % seq.size()]));
+  std::vector<uint64_t> stack;
+  for (const auto& [k, tr] : edge_tris)
+    if (tr[1] >= 0 && !fixed.count(k)) stack.push_back(k);
+  std::sort(stack.begin(), stack.end());  // deterministic order
+  const double eps4 = 1e-12 * scale * scale * scale * scale;
+  auto incircle = [&](const P2& pa, const P2& pb, const P2& pc, const P2& d) {
+    const double ax = pa.x - d.x, ay = pa.y - d.y, bx = pb.x - d.x, by = pb.y - d.y, cx = pc.x - d.x,
+                 cy = pc.y - d.y;
+    return (ax * ax + ay * ay) * (bx * cy - cx * by) - (bx * bx + by * by) * (ax * cy - cx * ay) +
+           (cx * cx + cy * cy) * (ax * by - bx * ay);
+  };
+  auto apexOf = [](const std::array<int, 3>& tr, int u, int v) {
+    for (int k = 0; k < 3; ++k)
+      if (tr[k] != u && tr[k] != v) return tr[k];
+    return -1;
+  };
+  auto replaceTri = [&](int u, int v, int from, int to) {
+    auto& e = edge_tris[key(u, v)];
+    (e[0] == from ? e[0] : e[1]) = to;
+  };
+  size_t flips = 0;
+  const size_t max_flips = 50 * out.size() + 100;  // Lawson terminates; this is a guard
+  while (!stack.empty() && flips < max_flips) {
+    const uint64_t k = stack.back();
+    stack.pop_back();
+    const auto tr = edge_tris[k];
+    if (tr[1] < 0) continue;
+    const int u = static_cast<int>(k >> 32), v = static_cast<int>(k & 0xFFFFFFFFu);
+    const int t1 = tr[0], t2 = tr[1];
+    const int w1 = apexOf(out[t1], u, v), w2 = apexOf(out[t2], u, v);
+    // Orient so that (ea, eb, w1) is CCW.
+    int ea = u, eb = v;
+    {
+      const auto& T = out[t1];
+      for (int q = 0; q < 3; ++q)
+        if (T[q] == v && T[(q + 1) % 3] == u) std::swap(ea, eb);
+    }
+    if (incircle(pts[ea], pts[eb], pts[w1], pts[w2]) <= eps4) continue;
+    // Both new triangles must stay CCW (strictly convex quad).
+    if (!(cross2(pts[ea], pts[w2], pts[w1]) > 0 && cross2(pts[w2], pts[eb], pts[w1]) > 0)) continue;
+    out[t1] = {ea, w2, w1};
+    out[t2] = {w2, eb, w1};
+    edge_tris.erase(k);
+    edge_tris[key(w1, w2)] = {t1, t2};
+    replaceTri(eb, w1, t1, t2);  // edge eb-w1 moved from t1 to t2
+    replaceTri(ea, w2, t2, t1);  // edge ea-w2 moved from t2 to t1
+    for (uint64_t e : {key(ea, w2), key(w2, eb), key(eb, w1), key(w1, ea)})
+      if (!fixed.count(e)) stack.push_back(e);
+    ++flips;
+  }
   return out;
 }
 

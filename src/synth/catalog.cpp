@@ -1,8 +1,6 @@
 // Named fixtures for `cadseg demo` and the ground-truth writer (issue 2
 // item 6; `.gt.txt` format of ../shared/data/README.md).
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "cadseg/error.h"
@@ -31,21 +29,6 @@ PlateParams platePreset(int csk, int cbore, int boss) {
   p.counterbores = cbore;
   p.bosses = boss;
   return p;
-}
-
-// Temporary stand-in for writeFileAtomic (io.h) until main implements it:
-// temp file in the same folder, then rename.
-void atomicWrite(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw Error("cannot write '" + path + "': check that the folder exists and is writable");
-    o.write(content.data(), static_cast<std::streamsize>(content.size()));
-    if (!o) throw Error("writing '" + path + "' failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
 }
 
 }  // namespace
@@ -141,6 +124,6 @@ std::string encodeGroundTruth(const Fixture& f) {
   return out;
 }
 
-void writeGroundTruth(const std::string& path, const Fixture& f) { atomicWrite(path, encodeGroundTruth(f)); }
+void writeGroundTruth(const std::string& path, const Fixture& f) { writeFileAtomic(path, encodeGroundTruth(f)); }
 
 }  // namespace cadseg

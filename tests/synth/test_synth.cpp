@@ -508,3 +508,55 @@ TEST(Synth, ChordTolerance) {
 }
 
 }  // namespace
+
+// With the library's adjacency and mesh facts (the same conventions as
+// `cadseg info`), and the demo command end to end.
+#include "cadseg/adjacency.h"
+#include "cadseg/io.h"
+#include "cadseg/weld.h"
+#include "test_util.h"
+
+namespace {
+
+TEST(Synth, MeshInfoOfFixtures) {
+  for (const char* name : {"fillet_block_boss_csk", "plate_mixed", "twin_holes", "radial_holes_300", "capsule"}) {
+    SCOPED_TRACE(name);
+    const cadseg::Fixture f = cadseg::makeFixture(name);
+    const cadseg::Adjacency adj = cadseg::buildAdjacency(f.mesh);
+    const cadseg::MeshInfo info = cadseg::meshInfo(f.mesh, adj);
+    EXPECT_EQ(info.boundary_edges, 0u);
+    EXPECT_EQ(info.non_manifold_edges, 0u);
+    EXPECT_EQ(info.degenerate_triangles, 0u);
+    EXPECT_EQ(info.inconsistent_pairs, 0u);
+    EXPECT_EQ(info.components, 1u);
+    EXPECT_EQ(info.sliver_triangles, 0u);  // smallest angle >= 0.01 degrees
+  }
+}
+
+TEST(Synth, DemoCommandWritesStlAndGroundTruth) {
+  cadseg::test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(cadseg::test::runCommand(cadseg::test::cadsegBinary() + " demo --out " + dir.path.string(), &out), 0)
+      << out;
+  const cadseg::Fixture f = cadseg::makeFixture(cadseg::fixtureCatalog().front().name);
+  const std::string stl = dir.file(f.name + ".stl"), gt = dir.file(f.name + ".gt.txt");
+  // The STL welds back (exact positions, float32) to the same mesh.
+  const cadseg::ReadResult r = cadseg::readMesh(stl);
+  const cadseg::Mesh m = cadseg::weld(r.mesh).mesh;
+  ASSERT_EQ(m.numFaces(), f.mesh.numFaces());
+  EXPECT_EQ(m.numVertices(), f.mesh.numVertices());
+  const cadseg::MeshInfo info = cadseg::meshInfo(m, cadseg::buildAdjacency(m));
+  EXPECT_EQ(info.boundary_edges, 0u);
+  EXPECT_EQ(info.non_manifold_edges, 0u);
+  EXPECT_EQ(info.degenerate_triangles, 0u);
+  const cadseg::Labels l = cadseg::readLabels(gt, 2);
+  ASSERT_EQ(l.ids.size(), f.mesh.numFaces());
+  for (size_t i = 0; i < l.ids.size(); ++i) ASSERT_EQ(l.ids[i], f.segment[i]);
+  EXPECT_NE(cadseg::test::runCommand(cadseg::test::cadsegBinary() + " demo --out " + dir.path.string() +
+                                     " --part no_such_part", &out), 0);
+  EXPECT_NE(out.find("known parts"), std::string::npos);
+  ASSERT_EQ(cadseg::test::runCommand(cadseg::test::cadsegBinary() + " demo --list", &out), 0);
+  EXPECT_NE(out.find("plate_1000_holes"), std::string::npos);
+}
+
+}  // namespace
