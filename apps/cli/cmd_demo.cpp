@@ -62,7 +62,7 @@ CLI::App* setupDemo(CLI::App& app) {
                       ", the filleted block with boss, torus fillet and countersunk hole); see --list");
   cmd->add_flag("--list", g_opt.list, "List the built-in parts with a description and exit");
   cmd->footer(
-      "Examples:\n  cadseg demo --out demo\n  cadseg demo --out demo --part plate_1000_holes\n  cadseg demo --list");
+      "Examples:\n  cadseg demo --out demo\n  cadseg demo --out demo --part plate_1000_holes\n  cadseg demo --out demo && cadseg info demo/filleted_block.stl\n  cadseg demo --list");
   return cmd;
 }
 

@@ -36,7 +36,7 @@ PlateParams platePreset(int csk, int cbore, int boss) {
 const std::vector<FixtureEntry>& fixtureCatalog() {
   static const std::vector<FixtureEntry> cat = [] {
     std::vector<FixtureEntry> c;
-    c.push_back({"fillet_block_boss_csk",
+    c.push_back({"filleted_block",
                  "100x60x40 block, all edges filleted R5 (cylinders, sphere corners), boss R15 H20 with R3 torus "
                  "fillet, a 90 deg countersunk through hole (the default demo part; 31 segments)",
                  [] {
@@ -44,9 +44,9 @@ const std::vector<FixtureEntry>& fixtureCatalog() {
                    p.countersunk_hole = true;
                    return filletedBlock(p);
                  }});
-    c.push_back({"fillet_block_boss", "the section 5 fixture exactly: 100x60x40, fillets R5, boss R15 H20, torus R3 (29 segments)",
+    c.push_back({"filleted_block_s5", "the section 5 fixture exactly: 100x60x40, fillets R5, boss R15 H20, torus R3 (29 segments)",
                  [] { return filletedBlock(); }});
-    c.push_back({"fillet_block", "100x60x40 block with all twelve edges filleted R5 (26 segments)", [] {
+    c.push_back({"filleted_block_plain", "100x60x40 block with all twelve edges filleted R5 (26 segments)", [] {
                    FilletBlockParams p;
                    p.boss = false;
                    return filletedBlock(p);

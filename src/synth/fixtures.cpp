@@ -591,8 +591,8 @@ Fixture filletedBlock(const FilletBlockParams& p) {
       const auto& holes = a == 2 ? (si ? top_holes : bottom_holes) : std::vector<std::vector<Vec3>>{};
       b.planar(plane_f[a][si], pts, holes);
     }
-  std::string name = p.boss ? "fillet_block_boss" : "fillet_block";
-  if (p.countersunk_hole) name += "_csk";
+  std::string name = p.boss ? (p.countersunk_hole ? "filleted_block" : "filleted_block_s5")
+                            : (p.countersunk_hole ? "filleted_block_plain_csk" : "filleted_block_plain");
   return b.finish(name);
 }
 

@@ -425,10 +425,10 @@ TEST(Synth, FilletBlockSection5) {
 }
 
 TEST(Synth, FilletBlockVariants) {
-  const Fixture a = makeFixture("fillet_block");
+  const Fixture a = makeFixture("filleted_block_plain");
   checkFixture(a);
   EXPECT_EQ(a.numSegments(), 26u);
-  const Fixture b = makeFixture("fillet_block_boss_csk");
+  const Fixture b = makeFixture("filleted_block");
   checkFixture(b);
   auto c = typeCounts(b);
   EXPECT_EQ(b.numSegments(), 31u);
@@ -448,7 +448,7 @@ TEST(Synth, FilletBlockVariants) {
 TEST(Synth, CatalogAndGroundTruthFile) {
   const auto& cat = fixtureCatalog();
   ASSERT_FALSE(cat.empty());
-  EXPECT_EQ(cat.front().name, "fillet_block_boss_csk");
+  EXPECT_EQ(cat.front().name, "filleted_block");
   EXPECT_THROW(makeFixture("no_such_part"), Error);
   for (const auto& e : cat) {
     if (e.name == "plate_1m" || e.name == "plate_1000_holes") continue;  // covered elsewhere / slow
@@ -519,7 +519,7 @@ TEST(Synth, ChordTolerance) {
 namespace {
 
 TEST(Synth, MeshInfoOfFixtures) {
-  for (const char* name : {"fillet_block_boss_csk", "plate_mixed", "twin_holes", "radial_holes_300", "capsule"}) {
+  for (const char* name : {"filleted_block", "plate_mixed", "twin_holes", "radial_holes_300", "capsule"}) {
     SCOPED_TRACE(name);
     const cadseg::Fixture f = cadseg::makeFixture(name);
     const cadseg::Adjacency adj = cadseg::buildAdjacency(f.mesh);
