@@ -147,6 +147,13 @@ struct FilletBlockParams {
 // segments. countersunk_hole adds a cone and a cylinder segment (31).
 Fixture filletedBlock(const FilletBlockParams& p = {});
 
+// --- Transforms ----------------------------------------------------------------
+
+// The fixture rotated by `angle` radians about `axis` (through the origin),
+// then translated by `shift`: mesh and primitives alike (ground truth is
+// unchanged). For tests that must not depend on axis-aligned input.
+Fixture transformed(Fixture f, const Vec3& axis, double angle, const Vec3& shift = {0, 0, 0});
+
 // --- Catalog, writers ----------------------------------------------------------
 
 struct FixtureEntry {

@@ -51,10 +51,18 @@ const std::vector<FixtureEntry>& fixtureCatalog() {
                    p.boss = false;
                    return filletedBlock(p);
                  }});
+    c.push_back({"filleted_block_rotated", "the default part rotated 30 deg about (1,2,3) and moved: no axis-aligned faces",
+                 [] {
+                   FilletBlockParams p;
+                   p.countersunk_hole = true;
+                   return transformed(filletedBlock(p), {1, 2, 3}, 30 * 3.14159265358979323846 / 180, {7, -3, 11});
+                 }});
     c.push_back({"box", "40x30x20 box (6 planes, 12 triangles)", [] { return box(); }});
     c.push_back({"prism8", "8-facet prism (10 planes)", [] { return prism(8); }});
     c.push_back({"cylinder256", "256-facet closed cylinder (1 cylinder + 2 planes)", [] { return cylinder(); }});
     c.push_back({"cone", "cone frustum R20/R8 H15, 64 facets (1 cone + 2 planes)", [] { return coneFrustum(); }});
+    c.push_back({"cone_shallow", "cone frustum with a 1.43 deg half-angle (a draft; R10/R9.5 H20, 96 facets)",
+                 [] { return coneFrustum(10, 9.5, 20, 96); }});
     c.push_back({"stepped_shaft", "coaxial cylinders R20 and R12 joined by an annular step (5 segments)",
                  [] { return steppedShaft(); }});
     c.push_back({"plate_holes", "120x90x10 plate with 12 through holes of 32 facets (12 cylinders + 6 planes)",

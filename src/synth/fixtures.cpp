@@ -461,6 +461,29 @@ Fixture radialHoles(int holes, double hr, int n, double max_tilt_deg) {
   return b.finish("radial_holes_" + std::to_string(holes));
 }
 
+Fixture transformed(Fixture f, const Vec3& axis0, double angle, const Vec3& shift) {
+  const Vec3 k = normalized(axis0);
+  require(norm(k) > 0 || angle == 0, "transformed: the rotation axis must not be zero");
+  const double c = std::cos(angle), s = std::sin(angle);
+  auto rot = [&](const Vec3& v) { return v * c + cross(k, v) * s + k * (dot(k, v) * (1 - c)); };
+  for (Vec3& p : f.mesh.positions) p = rot(p) + shift;
+  for (Primitive& p : f.segment_prim) {
+    switch (p.type) {
+      case SurfaceType::Plane:
+        p.axis = rot(p.axis);
+        p.point = rot(p.point) + shift;
+        p.offset = dot(p.axis, p.point);
+        break;
+      case SurfaceType::Freeform: break;
+      default:
+        p.point = rot(p.point) + shift;
+        p.axis = rot(p.axis);
+        break;
+    }
+  }
+  return f;
+}
+
 // ------------------------------------------------------------------ blends
 
 Fixture filletedBlock(const FilletBlockParams& p) {

@@ -274,6 +274,17 @@ TEST(Synth, ConeFrustum) {
   checkFixture(coneFrustum(5, 12, 10, 48));  // widening upwards
 }
 
+TEST(Synth, ShallowConeAndRotated) {
+  const Fixture c = makeFixture("cone_shallow");
+  checkFixture(c);
+  EXPECT_NEAR(c.segment_prim[1].angle * 180 / M_PI, 1.432, 0.001);
+  const Fixture r = makeFixture("filleted_block_rotated");
+  checkFixture(r);
+  const Fixture o = makeFixture("filleted_block");
+  EXPECT_EQ(r.segment, o.segment);
+  EXPECT_NEAR(signedVolume(r.mesh), signedVolume(o.mesh), 1e-9 * signedVolume(o.mesh));
+}
+
 TEST(Synth, SteppedShaft) {
   const Fixture f = steppedShaft();
   checkFixture(f);
