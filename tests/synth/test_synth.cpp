@@ -16,8 +16,12 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "cadseg/adjacency.h"
 #include "cadseg/error.h"
+#include "cadseg/io.h"
 #include "cadseg/synth.h"
+#include "cadseg/weld.h"
+#include "test_util.h"
 
 namespace {
 
@@ -522,11 +526,6 @@ TEST(Synth, ChordTolerance) {
 
 // With the library's adjacency and mesh facts (the same conventions as
 // `cadseg info`), and the demo command end to end.
-#include "cadseg/adjacency.h"
-#include "cadseg/io.h"
-#include "cadseg/weld.h"
-#include "test_util.h"
-
 namespace {
 
 TEST(Synth, MeshInfoOfFixtures) {
