@@ -1,0 +1,183 @@
+// Paper §3: the metric, the paper's clustering against a brute-force
+// reference, the robust rule, the overrides and degenerate faces.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/error.h"
+#include "cadseg/split.h"
+#include "cluster/split_rules.h"
+
+using namespace cadseg;
+
+namespace {
+
+Mesh triangleMesh(std::vector<std::array<Vec3, 3>> tris) {
+  Mesh m;
+  for (auto& t : tris) {
+    const uint32_t b = static_cast<uint32_t>(m.positions.size());
+    for (auto& p : t) m.positions.push_back(p);
+    m.triangles.push_back({b, b + 1, b + 2});
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(LogMetric, HandMadeTriangles) {
+  // Right triangle with legs 1 and 2: area 1, edges 1, 2, sqrt 5: ratio sqrt5.
+  // Equilateral with side s: area sqrt3/4 s^2, ratio 1.
+  const double s = 0.1;
+  Mesh m = triangleMesh({{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 2, 0}},
+                         {Vec3{0, 0, 0}, Vec3{s, 0, 0}, Vec3{s / 2, s * std::sqrt(3.0) / 2, 0}},
+                         {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 0.01, 0}}});
+  std::vector<uint32_t> deg;
+  const auto lm = logMetric(m, &deg);
+  ASSERT_EQ(lm.size(), 3u);
+  EXPECT_NEAR(lm[0], std::log(1.0 * std::sqrt(5.0)), 1e-12);
+  EXPECT_NEAR(lm[1], std::log(std::sqrt(3.0) / 4 * s * s), 1e-12);
+  const double hyp = std::hypot(1.0, 0.01);
+  EXPECT_NEAR(lm[2], std::log(0.5 * 0.01 * hyp / 0.01), 1e-12);
+  EXPECT_TRUE(deg.empty());
+}
+
+TEST(LogMetric, DegenerateFacesAreFiniteAndReported) {
+  Mesh m = triangleMesh({{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}},
+                         {Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 1, 0}},     // zero-length edge
+                         {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}},     // collinear: zero area
+                         {Vec3{1, 1, 1}, Vec3{1, 1, 1}, Vec3{1, 1, 1}}});   // a point
+  std::vector<uint32_t> deg;
+  const auto lm = logMetric(m, &deg);
+  for (double v : lm) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_EQ(deg, (std::vector<uint32_t>{1, 2, 3}));
+  EXPECT_EQ(lm[1], kDegenerateLogM);
+  EXPECT_EQ(lm[2], kDegenerateLogM);
+  EXPECT_EQ(lm[3], kDegenerateLogM);
+}
+
+TEST(PaperClustering, MatchesBruteForceOnRandomInputs) {
+  std::mt19937_64 rng(12345);
+  for (int trial = 0; trial < 400; ++trial) {
+    const size_t n = 1 + rng() % 120;
+    std::vector<double> v(n);
+    const int kind = trial % 4;
+    for (auto& x : v) {
+      if (kind == 0) x = std::normal_distribution<double>(-8, 3)(rng);                // continuous
+      else if (kind == 1) x = std::floor(std::uniform_real_distribution<double>(-5, 5)(rng));  // many ties
+      else if (kind == 2) x = 0.5 * static_cast<double>(rng() % 7);                   // equal gaps: distance ties
+      else x = (rng() % 3 == 0 ? -14.0 : -3.0) + std::normal_distribution<double>(0, 0.7)(rng);  // bimodal
+    }
+    std::sort(v.begin(), v.end());
+    EXPECT_EQ(paperDividingIndex(v), detail::paperDividingIndexBruteForce(v)) << "trial " << trial << " n " << n;
+  }
+}
+
+TEST(PaperClustering, SmallCasesAndTwoModes) {
+  EXPECT_EQ(paperDividingIndex({}), 0u);
+  EXPECT_EQ(paperDividingIndex({1.0}), 0u);
+  EXPECT_EQ(paperDividingIndex({1.0, 2.0}), 1u);
+  // Two tight groups far apart: the division falls between them.
+  std::vector<double> v;
+  for (int i = 0; i < 30; ++i) v.push_back(-12 + 0.01 * i);
+  for (int i = 0; i < 20; ++i) v.push_back(-4 + 0.01 * i);
+  EXPECT_EQ(paperDividingIndex(v), 30u);
+  EXPECT_EQ(detail::paperDividingIndexBruteForce(v), 30u);
+  // A lone outlier far above: the paper's rule takes it alone as the upper
+  // cluster (the failure the robust rule avoids).
+  v.push_back(10.0);
+  EXPECT_EQ(paperDividingIndex(v), 50u);
+  std::vector<double> w(v.size(), 1.0);
+  EXPECT_EQ(detail::robustDividingIndex(v, w), 30u);
+}
+
+TEST(PaperClustering, RejectsUnsortedOrNonFinite) {
+  EXPECT_THROW(paperDividingIndex({2.0, 1.0}), Error);
+  EXPECT_THROW(paperDividingIndex({1.0, std::nan("")}), Error);
+  EXPECT_THROW(paperDividingIndex({1.0, INFINITY}), Error);
+}
+
+namespace {
+
+// A strip of n long thin triangles (sparse-like) next to a fan of small
+// regular triangles (dense-like), in the unit box; plus degenerate faces.
+Mesh mixedMesh() {
+  Mesh m;
+  // Sparse: a 1 x 0.1 strip split into 2 long triangles per cell, 10 cells along y.
+  auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
+    const uint32_t i = static_cast<uint32_t>(m.positions.size());
+    m.positions.push_back(a); m.positions.push_back(b); m.positions.push_back(c);
+    m.triangles.push_back({i, i + 1, i + 2});
+  };
+  for (int j = 0; j < 10; ++j) {
+    const double y0 = 0.02 * j, y1 = y0 + 0.02;
+    add({0, y0, 0}, {1, y0, 0}, {1, y1, 0});
+    add({0, y0, 0}, {1, y1, 0}, {0, y1, 0});
+  }
+  // Dense: a grid of small near-equilateral-ish triangles, 0.01 cells.
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double x = 0.5 + 0.01 * i, y = 0.5 + 0.01 * j;
+      add({x, y, 0.1}, {x + 0.01, y, 0.1}, {x + 0.01, y + 0.01, 0.1});
+      add({x, y, 0.1}, {x + 0.01, y + 0.01, 0.1}, {x, y + 0.01, 0.1});
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(Split, OverridesAndRules) {
+  const Mesh m = mixedMesh();
+  Adjacency adj;
+  adj.pair.assign(3 * m.numFaces(), kNone);
+  adj.edge_of.assign(3 * m.numFaces(), kNone);
+  adj.edge_offsets = {0};
+  for (SplitRule rule : {SplitRule::Paper, SplitRule::Robust}) {
+    SplitParams p;
+    p.rule = rule;
+    p.tiny_area = 0;
+    const SplitResult r = splitSparseDense(m, adj, p);
+    ASSERT_EQ(r.dense.size(), m.numFaces());
+    for (size_t f = 0; f < 20; ++f) EXPECT_EQ(r.dense[f], 0) << f;
+    for (size_t f = 20; f < m.numFaces(); ++f) EXPECT_EQ(r.dense[f], 1) << f;
+    EXPECT_EQ(r.dense_count, 200u);
+    EXPECT_EQ(r.threshold_index, 200u);
+    EXPECT_GT(r.threshold_log_m, std::log(0.5e-4));
+    EXPECT_LT(r.threshold_log_m, std::log(0.01));
+  }
+  SplitParams p;
+  p.tiny_area = 0;
+  p.log_m_threshold = -100.0;
+  SplitResult r = splitSparseDense(m, adj, p);
+  EXPECT_EQ(r.dense_count, 0u);
+  p.log_m_threshold = 100.0;
+  r = splitSparseDense(m, adj, p);
+  EXPECT_EQ(r.dense_count, m.numFaces());
+  EXPECT_EQ(r.threshold_index, m.numFaces());
+  p.log_m_threshold.reset();
+  p.no_split = true;
+  r = splitSparseDense(m, adj, p);
+  EXPECT_EQ(r.dense_count, 0u);
+  // Paper default tiny_area 1e-5: the dense cells (area 5e-5) stay in.
+  p = SplitParams{};
+  r = splitSparseDense(m, adj, p);
+  EXPECT_TRUE(r.tiny.empty());
+  EXPECT_EQ(r.dense_count, 200u);
+}
+
+TEST(Split, RejectsBadParams) {
+  const Mesh m = mixedMesh();
+  Adjacency adj;
+  adj.pair.assign(3 * m.numFaces(), kNone);
+  adj.edge_of.assign(3 * m.numFaces(), kNone);
+  SplitParams p;
+  p.tiny_area = -1;
+  EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  p = SplitParams{};
+  p.log_m_threshold = std::nan("");
+  EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  Adjacency wrong;
+  EXPECT_THROW(splitSparseDense(m, wrong, SplitParams{}), Error);
+}
