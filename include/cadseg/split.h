@@ -12,7 +12,7 @@ namespace cadseg {
 
 enum class SplitRule {
   Paper,   // §3 exactly: agglomerative clustering of the sorted list to two clusters
-  Robust,  // cadseg's default: documented in src/cluster/split.cpp
+  Robust,  // cadseg default: Otsu two-class split of the sorted log m (src/cluster/split.cpp)
 };
 
 struct SplitParams {

@@ -87,8 +87,16 @@ size_t otsuDividingIndex(const std::vector<double>& v, const std::vector<double>
   return best_k;
 }
 
-size_t robustDividingIndex(const std::vector<double>& v, const std::vector<double>& w) {
-  return otsuDividingIndex(v, w);
+// The robust rule: Otsu's two-class split of the sorted log m values, each
+// face counting once (area weights were measured and are worse: the few
+// large sparse faces then pull the line up into the sparse side). Otsu
+// maximises the between-class variance, so a handful of outliers at either
+// end cannot form a class of their own, the paper's rule's failure (an
+// outlier cluster of one or a few faces above everything else). Measured
+// with bench/split_quality.cpp on the shared data; see the note of the §3
+// issue. The weights argument is kept for experiments.
+size_t robustDividingIndex(const std::vector<double>& v, const std::vector<double>&) {
+  return otsuDividingIndex(v, {});
 }
 
 }  // namespace detail

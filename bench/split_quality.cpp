@@ -1,0 +1,106 @@
+// Measures the §3 split rules against the ground truth of the shared data:
+// per model, the share of GT plane/cylinder/cone area labelled sparse and of
+// GT sphere/torus/freeform area labelled dense, for the paper's rule and the
+// default (robust) rule, and the means per folder.
+//
+// usage: split_quality [FOLDER...]   (default: real synth genuine under
+//        CADSEG_SHARED_DIR/data)
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/io.h"
+#include "cadseg/split.h"
+#include "cadseg/weld.h"
+
+namespace fs = std::filesystem;
+using namespace cadseg;
+
+namespace {
+
+struct Shares {
+  double sparse_ok = NAN, dense_ok = NAN;  // NAN: the model has no such area
+};
+
+Shares measure(const Mesh& scaled, const std::vector<std::string>& types, const std::vector<uint8_t>& dense) {
+  double sp = 0, sp_ok = 0, de = 0, de_ok = 0;
+  for (size_t f = 0; f < dense.size(); ++f) {
+    const double a = faceArea(scaled, f);
+    const std::string& t = types[f];
+    if (t == "plane" || t == "cylinder" || t == "cone") {
+      sp += a;
+      if (!dense[f]) sp_ok += a;
+    } else {
+      de += a;
+      if (dense[f]) de_ok += a;
+    }
+  }
+  Shares s;
+  if (sp > 0) s.sparse_ok = sp_ok / sp;
+  if (de > 0) s.dense_ok = de_ok / de;
+  return s;
+}
+
+std::string fmt(double v) {
+  if (std::isnan(v)) return "    -";
+  char b[16];
+  std::snprintf(b, sizeof b, "%5.3f", v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> folders;
+  for (int i = 1; i < argc; ++i) folders.push_back(argv[i]);
+  if (folders.empty())
+    for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
+  const SplitRule rules[] = {SplitRule::Paper, SplitRule::Robust};
+  for (const std::string& folder : folders) {
+    if (!fs::is_directory(folder)) {
+      std::fprintf(stderr, "split_quality: %s is not a folder; skipped\n", folder.c_str());
+      continue;
+    }
+    std::vector<fs::path> stls;
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".stl" && fs::exists(fs::path(e.path()).replace_extension(".gt.txt")))
+        stls.push_back(e.path());
+    std::sort(stls.begin(), stls.end());
+    std::printf("\n%s (%zu models)\n", folder.c_str(), stls.size());
+    std::printf("%-48s %8s | %-23s | %-23s\n", "model", "faces", "paper: sparse dense thr", "robust: sparse dense thr");
+    double sum[2][2] = {{0, 0}, {0, 0}};
+    int cnt[2][2] = {{0, 0}, {0, 0}};
+    for (const fs::path& p : stls) {
+      const Mesh mesh = weld(readMesh(p.string()).mesh).mesh;
+      const Labels gt = readLabels(fs::path(p).replace_extension(".gt.txt").string(), 2);
+      if (gt.ids.size() != mesh.numFaces()) {
+        std::fprintf(stderr, "split_quality: %s: label count differs; skipped\n", p.c_str());
+        continue;
+      }
+      const Mesh scaled = normalized(mesh);
+      const Adjacency adj = buildAdjacency(scaled);
+      std::printf("%-48s %8zu", p.stem().string().substr(0, 48).c_str(), mesh.numFaces());
+      for (int r = 0; r < 2; ++r) {
+        SplitParams sp;
+        sp.rule = rules[r];
+        const SplitResult res = splitSparseDense(scaled, adj, sp);
+        const Shares s = measure(scaled, gt.types, res.dense);
+        std::printf(" | %s %s %6.2f", fmt(s.sparse_ok).c_str(), fmt(s.dense_ok).c_str(), res.threshold_log_m);
+        if (!std::isnan(s.sparse_ok)) { sum[r][0] += s.sparse_ok; ++cnt[r][0]; }
+        if (!std::isnan(s.dense_ok)) { sum[r][1] += s.dense_ok; ++cnt[r][1]; }
+      }
+      std::printf("\n");
+    }
+    std::printf("%-48s %8s", "MEAN", "");
+    for (int r = 0; r < 2; ++r)
+      std::printf(" | %s %s %6s", fmt(cnt[r][0] ? sum[r][0] / cnt[r][0] : NAN).c_str(),
+                  fmt(cnt[r][1] ? sum[r][1] / cnt[r][1] : NAN).c_str(), "");
+    std::printf("\n");
+  }
+  return 0;
+}
