@@ -21,6 +21,14 @@ struct SplitParams {
   // the bounding box's longest edge is 1) stay out of the clustering and
   // then take the side of their neighbours.
   double tiny_area = 1e-5;
+  // Side of the faces left out (tiny or degenerate). false (default): their
+  // own log m against the dividing value (degenerate faces: their
+  // neighbours' side). true: the side of their
+  // neighbours, by shared edge length, in waves from the clustered faces.
+  // Measured on the shared data (bench/split_quality.cpp), neighbours put
+  // whole small blends on the sparse side: a blend made of tiny faces is
+  // bordered by sparse plane and cylinder faces, so it floods from them.
+  bool tiny_by_neighbours = false;
   // Manual dividing line (paper Fig. 9): natural log of m in the scaled
   // mesh; faces with log m below it are dense. Overrides the rule.
   std::optional<double> log_m_threshold;

@@ -237,7 +237,11 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   }
   for (size_t i = 0; i < r.threshold_index; ++i) r.dense[r.order[i]] = 1;
 
-  // Left-out faces take the side of their decided neighbours, weighted by
+  // Left-out faces: by default, a tiny face goes by its own log m against the
+  // dividing value (it only stays out of the clustering, which it would
+  // distort; see SplitParams::tiny_by_neighbours), a degenerate face by its
+  // neighbours as below. With
+  // tiny_by_neighbours they take the side of their decided neighbours, weighted by
   // shared edge length (count when all shared edges have zero length), in
   // waves: a wave decides every left-out face with a decided neighbour from
   // the faces decided before it, so the result is independent of face order.
@@ -247,6 +251,16 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   for (uint32_t f : r.tiny) decided[f] = 0;
   std::vector<uint32_t> pending = r.tiny;
   std::vector<std::pair<uint32_t, uint8_t>> wave;
+  if (!p.tiny_by_neighbours) {
+    // Only the degenerate faces (no meaningful m) go by their neighbours.
+    std::vector<uint8_t> is_deg(nf, 0);
+    for (uint32_t f : r.degenerate) is_deg[f] = 1;
+    pending.clear();
+    for (uint32_t f : r.tiny) {
+      if (is_deg[f]) pending.push_back(f);
+      else { r.dense[f] = r.log_m[f] < r.threshold_log_m; decided[f] = 1; }
+    }
+  }
   while (!pending.empty()) {
     wave.clear();
     std::vector<uint32_t> rest;
