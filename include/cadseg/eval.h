@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "cadseg/mesh.h"
+
 namespace cadseg {
 
 struct Scores {
@@ -19,5 +21,9 @@ struct Scores {
 Scores score(const std::vector<int64_t>& gt_ids, const std::vector<std::string>& gt_types,
              const std::vector<int64_t>& pred_ids, const std::vector<std::string>& pred_types,
              const std::vector<double>& areas);
+
+// Triangle areas exactly as score.py computes them: from the corners as read
+// (unwelded, float32 for STL), 0.5 |(b - a) x (c - a)| with a three-way hypot.
+std::vector<double> scorerAreas(const Mesh& mesh);
 
 }  // namespace cadseg
