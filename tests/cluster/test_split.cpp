@@ -181,3 +181,22 @@ TEST(Split, RejectsBadParams) {
   Adjacency wrong;
   EXPECT_THROW(splitSparseDense(m, wrong, SplitParams{}), Error);
 }
+
+TEST(Split, DegenerateFaceTakesNeighboursSide) {
+  // A grid of small dense cells with one collapsed triangle sharing their
+  // edges, and a far strip of long sparse faces.
+  Mesh m = mixedMesh();
+  // Collapsed face on the dense grid's corner edge (vertices of face 20).
+  const Tri t = m.triangles[20];
+  m.triangles.push_back({t[1], t[0], t[0]});
+  const Adjacency adj = buildAdjacency(m);
+  for (bool by_nb : {false, true}) {
+    SplitParams p;
+    p.tiny_by_neighbours = by_nb;
+    const SplitResult r = splitSparseDense(m, adj, p);
+    ASSERT_EQ(r.degenerate.size(), 1u);
+    EXPECT_EQ(r.degenerate[0], m.numFaces() - 1);
+    EXPECT_EQ(r.dense.back(), 1);
+    for (double v : r.log_m) EXPECT_TRUE(std::isfinite(v));
+  }
+}
