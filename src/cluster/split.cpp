@@ -132,40 +132,80 @@ size_t paperDividingIndex(const std::vector<double>& v) {
   detail::checkSorted(v);
   const size_t n = v.size();
   if (n < 2) return 0;
-  std::vector<size_t> next(n), prev(n), size(n, 1);
-  std::vector<double> log_sum(v);
-  std::vector<uint32_t> version(n, 0);
-  for (size_t i = 0; i < n; ++i) { next[i] = i + 1; prev[i] = i == 0 ? n : i - 1; }
+  if (n > 0xFFFFFFF0u) throw Error("split: more than 4e9 faces are not supported");
+  // Per cluster (indexed by its first position): log of the sum of m, size,
+  // and its value log(mean m) = log_sum - log(size), computed as
+  // clusterDistance does so the two implementations agree bit for bit.
+  std::vector<uint32_t> next(n), prev(n), size(n, 1), version(n, 0);
+  std::vector<double> log_sum(v), value(v);
+  for (size_t i = 0; i < n; ++i) {
+    next[i] = static_cast<uint32_t>(i + 1);
+    prev[i] = i == 0 ? kNone : static_cast<uint32_t>(i - 1);
+  }
   struct Entry {
     double d;
-    size_t left, right;
-    uint32_t vl, vr;
+    uint32_t left, right, vl, vr;
     bool operator>(const Entry& o) const { return d != o.d ? d > o.d : left > o.left; }
   };
   std::vector<Entry> init;
-  init.reserve(n - 1);
-  for (size_t i = 0; i + 1 < n; ++i)
-    init.push_back({detail::clusterDistance(v[i], 1, v[i + 1], 1), i, i + 1, 0, 0});
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(std::greater<Entry>{},
-                                                                          std::move(init));
+  init.reserve(2 * n);
+  for (uint32_t i = 0; i + 1 < n; ++i) init.push_back({std::fabs(v[i] - v[i + 1]), i, i + 1, 0, 0});
+  // A 4-ary min-heap: half the depth of a binary heap and its children in
+  // adjacent cache lines (the heap of 1M faces is tens of MB). The valid
+  // entry for a pair is unique, so the pop order among equal keys does not
+  // change the result.
+  std::vector<Entry>& heap = init;
+  auto less = [](const Entry& a, const Entry& b) { return b > a; };
+  auto siftDown = [&](size_t i) {
+    const size_t m = heap.size();
+    const Entry x = heap[i];
+    for (;;) {
+      const size_t c0 = 4 * i + 1;
+      if (c0 >= m) break;
+      size_t best = c0;
+      const size_t cend = std::min(c0 + 4, m);
+      for (size_t c = c0 + 1; c < cend; ++c)
+        if (less(heap[c], heap[best])) best = c;
+      if (!less(heap[best], x)) break;
+      heap[i] = heap[best];
+      i = best;
+    }
+    heap[i] = x;
+  };
+  auto siftUp = [&](size_t i) {
+    const Entry x = heap[i];
+    while (i > 0) {
+      const size_t parent = (i - 1) / 4;
+      if (!less(x, heap[parent])) break;
+      heap[i] = heap[parent];
+      i = parent;
+    }
+    heap[i] = x;
+  };
+  for (size_t i = heap.size() / 4 + 1; i-- > 0;)
+    if (i < heap.size()) siftDown(i);
   std::vector<uint8_t> alive(n, 1);
   size_t clusters = n;
-  auto push = [&](size_t l, size_t r) {
-    heap.push({detail::clusterDistance(log_sum[l], size[l], log_sum[r], size[r]), l, r, version[l], version[r]});
+  auto push = [&](uint32_t l, uint32_t r) {
+    heap.push_back({std::fabs(value[l] - value[r]), l, r, version[l], version[r]});
+    siftUp(heap.size() - 1);
   };
   while (clusters > 2) {
-    const Entry e = heap.top();
-    heap.pop();
+    const Entry e = heap.front();
+    heap.front() = heap.back();
+    heap.pop_back();
+    if (!heap.empty()) siftDown(0);
     if (!alive[e.left] || !alive[e.right] || version[e.left] != e.vl || version[e.right] != e.vr) continue;
-    const size_t l = e.left, r = e.right;
+    const uint32_t l = e.left, r = e.right;
     log_sum[l] = detail::logAddExp(log_sum[l], log_sum[r]);
     size[l] += size[r];
+    value[l] = log_sum[l] - std::log(static_cast<double>(size[l]));
     ++version[l];
     alive[r] = 0;
     next[l] = next[r];
     if (next[l] < n) prev[next[l]] = l;
     --clusters;
-    if (prev[l] < n) push(prev[l], l);
+    if (prev[l] != kNone) push(prev[l], l);
     if (next[l] < n) push(l, next[l]);
   }
   return size[0];
