@@ -7,3 +7,8 @@ if(TARGET cadseg_step)
   target_link_libraries(cadseg_cli PRIVATE cadseg_step)
 endif()
 target_compile_definitions(cadseg_cli PRIVATE CADSEG_VERSION="${PROJECT_VERSION}")
+# The viewer page is compiled in, so `cadseg view` needs no files at run time.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/viewer.html)
+file(READ ${PROJECT_SOURCE_DIR}/web/viewer.html VIEWER_HTML)
+configure_file(viewer_html.h.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.h @ONLY)
+target_include_directories(cadseg_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
