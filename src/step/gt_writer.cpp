@@ -1,0 +1,154 @@
+// Writers for `cadseg tessellate`: PREFIX.stl, PREFIX.gt.txt, PREFIX.gt.json
+// in the layout of data/README.md ("Formats").
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cadseg/error.h"
+#include "cadseg/io.h"
+#include "cadseg/step.h"
+
+namespace cadseg {
+namespace step_tmp {  // TEMPORARY until io.h writers land on main
+void writeFileAtomic(const std::string& path, std::string_view content);
+std::string encodeStlBinary(const Mesh& mesh, std::string_view header);
+}  // namespace step_tmp
+namespace {
+
+const char* typeName(SurfaceType t) {
+  switch (t) {
+    case SurfaceType::Plane: return "plane";
+    case SurfaceType::Cylinder: return "cylinder";
+    case SurfaceType::Cone: return "cone";
+    case SurfaceType::Sphere: return "sphere";
+    case SurfaceType::Torus: return "torus";
+    case SurfaceType::Freeform: return "freeform";
+  }
+  return "freeform";
+}
+
+// 12 significant digits, integers without a fraction, no negative zero.
+std::string num(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", x + 0.0);
+  std::string s(buf);
+  if (s == "-0") s = "0";
+  return s;
+}
+std::string vec(const Vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string paramsJson(const StepSegment& s) {
+  const Primitive& p = s.params;
+  switch (s.type) {
+    case SurfaceType::Plane: return "{\"normal\": " + vec(p.axis) + ", \"d\": " + num(p.offset) + "}";
+    case SurfaceType::Cylinder:
+      return "{\"axis_point\": " + vec(p.point) + ", \"axis_dir\": " + vec(p.axis) + ", \"radius\": " + num(p.radius) +
+             "}";
+    case SurfaceType::Cone:
+      return "{\"apex\": " + vec(p.point) + ", \"axis_dir\": " + vec(p.axis) + ", \"half_angle\": " + num(p.angle) +
+             "}";
+    case SurfaceType::Sphere: return "{\"center\": " + vec(p.point) + ", \"radius\": " + num(p.radius) + "}";
+    case SurfaceType::Torus:
+      return "{\"center\": " + vec(p.point) + ", \"axis_dir\": " + vec(p.axis) + ", \"major\": " + num(p.radius) +
+             ", \"minor\": " + num(p.radius2) + "}";
+    case SurfaceType::Freeform: return "{}";
+  }
+  return "{}";
+}
+
+template <class T>
+std::string intList(const std::vector<T>& v) {
+  std::string o = "[";
+  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + std::to_string(v[i]);
+  return o + "]";
+}
+
+}  // namespace
+
+std::string encodeGtText(const TessellateResult& r) {
+  std::string o;
+  o.reserve(r.segment.size() * 16);
+  for (size_t t = 0; t < r.segment.size(); ++t) {
+    o += std::to_string(r.segment[t]);
+    o += ' ';
+    o += typeName(r.type[t]);
+    o += ' ';
+    o += std::to_string(r.brep_face[t]);
+    o += '\n';
+  }
+  return o;
+}
+
+std::string encodeGtJson(const TessellateResult& r) {
+  std::string o = "{\n";
+  o += "  \"source\": " + quoted(r.source) + ",\n";
+  o += "  \"triangles\": " + std::to_string(r.mesh.numFaces()) + ",\n";
+  o += "  \"brep_faces\": " + std::to_string(r.brep_faces) + ",\n";
+  o += "  \"solids\": " + std::to_string(r.solids) + ",\n";
+  o += "  \"bbox\": {\"min\": " + vec(r.bbox_min) + ", \"max\": " + vec(r.bbox_max) + ", \"diag\": " + num(r.diagonal) +
+       "},\n";
+  o += "  \"mesh\": {\"linear_deflection\": " + num(r.linear_deflection) +
+       ", \"angular_deflection\": " + num(r.angular_deflection) +
+       ", \"occt_relative\": " + (r.occt_relative ? "true" : "false") +
+       ", \"status_flags\": " + std::to_string(r.status_flags) +
+       ", \"degenerate_skipped\": " + std::to_string(r.degenerate_skipped) + "},\n";
+  o += "  \"mesh_area_mismatch\": [";
+  for (size_t i = 0; i < r.mesh_area_mismatch.size(); ++i) {
+    const auto& m = r.mesh_area_mismatch[i];
+    o += (i ? ", " : "") + std::string("{\"face\": ") + std::to_string(m.face) + ", \"mesh_area\": " + num(m.mesh_area) +
+         ", \"brep_area\": " + num(m.brep_area) + "}";
+  }
+  o += "],\n";
+  o += "  \"faces_without_triangles\": " + intList(r.faces_without_triangles) + ",\n";
+  o += "  \"segments\": [";
+  for (size_t i = 0; i < r.segments.size(); ++i) {
+    const StepSegment& s = r.segments[i];
+    o += i ? ",\n    " : "\n    ";
+    o += "{\"id\": " + std::to_string(s.id) + ", \"type\": " + quoted(typeName(s.type)) +
+         ", \"occt_type\": " + quoted(s.occt_type);
+    if (s.recognized) o += ", \"recognized\": true";
+    o += ", \"faces\": " + intList(s.faces) + ", \"triangles\": " + std::to_string(s.triangles) +
+         ", \"area\": " + num(s.area) + ", \"brep_area\": " + num(s.brep_area) + ", \"params\": " + paramsJson(s) + "}";
+  }
+  o += r.segments.empty() ? "]\n" : "\n  ]\n";
+  o += "}\n";
+  return o;
+}
+
+void writeTessellation(const TessellateResult& r, const std::string& prefix) {
+  if (prefix.empty()) throw Error("empty output prefix; give -o PREFIX (files PREFIX.stl, PREFIX.gt.txt, PREFIX.gt.json)");
+  const std::string files[3] = {prefix + ".stl", prefix + ".gt.txt", prefix + ".gt.json"};
+  int written = 0;
+  try {
+    step_tmp::writeFileAtomic(files[0], step_tmp::encodeStlBinary(r.mesh, "cadseg tessellate binary STL, faces in B-rep order"));
+    ++written;
+    step_tmp::writeFileAtomic(files[1], encodeGtText(r));
+    ++written;
+    step_tmp::writeFileAtomic(files[2], encodeGtJson(r));
+    ++written;
+  } catch (...) {
+    std::error_code ec;
+    for (int i = 0; i < written; ++i) std::filesystem::remove(files[i], ec);
+    throw;
+  }
+}
+
+}  // namespace cadseg

@@ -1,0 +1,456 @@
+// STEP -> labelled triangle mesh with Open CASCADE (issue 7; data/README.md
+// "How the ground truth was made"). Not part of the paper: this makes the
+// ground truth the paper's evaluation needs from any user's own parts.
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <GeomLib_IsPlanarSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_Surface.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Poly_Triangulation.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Pln.hxx>
+#include <gp_Sphere.hxx>
+#include <gp_Torus.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <numeric>
+
+#include "cadseg/error.h"
+#include "cadseg/step.h"
+
+namespace cadseg {
+namespace {
+
+constexpr double kRelTol = 1e-6;  // lengths: fraction of the bbox diagonal
+constexpr double kAngTol = 1e-6;  // radians
+constexpr int kGrid = 15;         // (u,v) grid confirming a flat freeform face
+
+Vec3 toVec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 toVec(const gp_Pnt& p) { return toVec(p.XYZ()); }
+Vec3 toVec(const gp_Dir& d) { return toVec(d.XYZ()); }
+
+// OCCT writes progress and transfer reports to the default messenger's
+// console printer; the library must stay silent.
+void silenceOcct() {
+  static std::once_flag once;
+  std::call_once(once, [] { Message::DefaultMessenger()->ChangePrinters().Clear(); });
+}
+
+const char* occtTypeName(GeomAbs_SurfaceType t) {
+  switch (t) {
+    case GeomAbs_Plane: return "GeomAbs_Plane";
+    case GeomAbs_Cylinder: return "GeomAbs_Cylinder";
+    case GeomAbs_Cone: return "GeomAbs_Cone";
+    case GeomAbs_Sphere: return "GeomAbs_Sphere";
+    case GeomAbs_Torus: return "GeomAbs_Torus";
+    case GeomAbs_BezierSurface: return "GeomAbs_BezierSurface";
+    case GeomAbs_BSplineSurface: return "GeomAbs_BSplineSurface";
+    case GeomAbs_SurfaceOfRevolution: return "GeomAbs_SurfaceOfRevolution";
+    case GeomAbs_SurfaceOfExtrusion: return "GeomAbs_SurfaceOfExtrusion";
+    case GeomAbs_OffsetSurface: return "GeomAbs_OffsetSurface";
+    default: return "GeomAbs_OtherSurface";
+  }
+}
+
+std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// Reads the file with the given product mode; a null shape when the
+// transfer gives nothing.
+TopoDS_Shape readStep(const std::string& path, int product_mode) {
+  STEPControl_Reader reader;  // defines the read.step.* statics
+  Interface_Static::SetIVal("read.step.product.mode", product_mode);
+  const IFSelect_ReturnStatus st = reader.ReadFile(path.c_str());
+  if (st != IFSelect_RetDone)
+    throw Error("'" + path + "' is not a STEP file Open CASCADE can read (status " + std::to_string(int(st)) +
+                "); export the part as STEP AP203/AP214/AP242 and try again");
+  reader.TransferRoots();
+  return reader.OneShape();
+}
+
+int countFaces(const TopoDS_Shape& s) {
+  if (s.IsNull()) return 0;
+  TopTools_IndexedMapOfShape m;
+  TopExp::MapShapes(s, TopAbs_FACE, m);
+  return m.Extent();
+}
+
+struct FaceInfo {
+  SurfaceType type = SurfaceType::Freeform;
+  std::string occt_type;
+  bool recognized = false;
+  Primitive prim;
+  double brep_area = 0;
+  double mesh_area = 0;
+  uint64_t triangles = 0;
+};
+
+// Outward unit normal of the face at (u,v), or false where the surface is
+// singular there.
+bool outwardNormal(const Handle(Geom_Surface)& s, bool reversed, double u, double v, gp_Vec& n) {
+  gp_Pnt p;
+  gp_Vec du, dv;
+  s->D1(u, v, p, du, dv);
+  n = du.Crossed(dv);
+  const double m = n.Magnitude();
+  if (!(m > 1e-12 * du.Magnitude() * dv.Magnitude()) || m <= 0) return false;
+  n /= m;
+  if (reversed) n.Reverse();
+  return true;
+}
+
+// A non-analytic face that is exactly flat: GeomLib_IsPlanarSurface on the
+// surface restricted to the face's (u,v) box, confirmed on a grid. Fills the
+// plane (outward normal, d).
+bool recognizePlane(const TopoDS_Face& face, double tol, Primitive& prim) {
+  Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+  if (s.IsNull()) return false;
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  if (!(u1 > u0) || !(v1 > v0) || !std::isfinite(u1 - u0) || !std::isfinite(v1 - v0)) return false;
+  Handle(Geom_Surface) trimmed;
+  try {
+    trimmed = new Geom_RectangularTrimmedSurface(s, u0, u1, v0, v1);
+  } catch (const Standard_Failure&) {
+    trimmed = s;
+  }
+  GeomLib_IsPlanarSurface check(trimmed, tol);
+  if (!check.IsPlanar()) return false;
+  const gp_Pln pln = check.Plan();
+  const gp_Dir pn = pln.Axis().Direction();
+  const bool reversed = face.Orientation() == TopAbs_REVERSED;
+  double orient = 0;  // sign of the outward normal along pn
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      const double u = u0 + (u1 - u0) * i / (kGrid - 1), v = v0 + (v1 - v0) * j / (kGrid - 1);
+      const gp_Pnt p = s->Value(u, v);
+      if (pln.Distance(p) > tol) return false;
+      gp_Vec n;
+      if (!outwardNormal(s, reversed, u, v, n)) continue;
+      const double c = n.Dot(gp_Vec(pn));
+      if (std::acos(std::min(1.0, std::abs(c))) > kAngTol) return false;
+      if (orient == 0) orient = c > 0 ? 1 : -1;
+      else if ((c > 0 ? 1 : -1) != orient) return false;  // folded over itself
+    }
+  }
+  if (orient == 0) return false;
+  Vec3 n = toVec(pn) * orient;
+  prim.type = SurfaceType::Plane;
+  prim.axis = n;
+  prim.offset = dot(n, toVec(pln.Location()));
+  return true;
+}
+
+FaceInfo describeFace(const TopoDS_Face& face, double diag) {
+  FaceInfo fi;
+  BRepAdaptor_Surface ad(face, Standard_False);
+  const GeomAbs_SurfaceType t = ad.GetType();
+  fi.occt_type = occtTypeName(t);
+  const bool reversed = face.Orientation() == TopAbs_REVERSED;
+  Primitive& p = fi.prim;
+  switch (t) {
+    case GeomAbs_Plane: {
+      const gp_Pln pln = ad.Plane();
+      gp_Dir n = pln.Axis().Direction();
+      // The surface normal is XDir x YDir: against the axis in a left-handed frame.
+      if (!pln.Position().Direct()) n.Reverse();
+      if (reversed) n.Reverse();
+      p.type = SurfaceType::Plane;
+      p.axis = toVec(n);
+      p.offset = dot(p.axis, toVec(pln.Location()));
+      break;
+    }
+    case GeomAbs_Cylinder: {
+      const gp_Cylinder c = ad.Cylinder();
+      p.type = SurfaceType::Cylinder;
+      p.point = toVec(c.Location());
+      p.axis = toVec(c.Axis().Direction());
+      p.radius = c.Radius();
+      break;
+    }
+    case GeomAbs_Cone: {
+      const gp_Cone k = ad.Cone();
+      p.type = SurfaceType::Cone;
+      p.point = toVec(k.Apex());
+      p.axis = toVec(k.Axis().Direction());
+      p.angle = std::abs(k.SemiAngle());
+      double u0, u1, v0, v1;
+      BRepTools::UVBounds(face, u0, u1, v0, v1);
+      const Vec3 mid = toVec(ad.Value(0.5 * (u0 + u1), 0.5 * (v0 + v1)));
+      if (dot(mid - p.point, p.axis) < 0) p.axis = -p.axis;  // axis from the apex into the face
+      break;
+    }
+    case GeomAbs_Sphere: {
+      const gp_Sphere s = ad.Sphere();
+      p.type = SurfaceType::Sphere;
+      p.point = toVec(s.Location());
+      p.radius = s.Radius();
+      break;
+    }
+    case GeomAbs_Torus: {
+      const gp_Torus tor = ad.Torus();
+      p.type = SurfaceType::Torus;
+      p.point = toVec(tor.Location());
+      p.axis = toVec(tor.Axis().Direction());
+      p.radius = tor.MajorRadius();
+      p.radius2 = tor.MinorRadius();
+      break;
+    }
+    default:
+      p.type = SurfaceType::Freeform;
+      try {
+        if (recognizePlane(face, kRelTol * diag, p)) fi.recognized = true;
+      } catch (const Standard_Failure&) {
+        p = Primitive{};
+      }
+      break;
+  }
+  fi.type = p.type;
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(face, props);
+  fi.brep_area = props.Mass();
+  return fi;
+}
+
+double axisAngle(const Vec3& a, const Vec3& b) {  // lines: sign ignored
+  const double t = angleBetween(a, b);
+  return std::min(t, M_PI - t);
+}
+double lineDistance(const Vec3& p, const Vec3& q, const Vec3& dir) { return norm(cross(q - p, normalized(dir))); }
+
+// Two faces on the same analytic surface (lengths within tol, angles within kAngTol).
+bool sameSurface(const Primitive& a, const Primitive& b, double tol) {
+  if (a.type != b.type) return false;
+  switch (a.type) {
+    case SurfaceType::Plane:
+      return angleBetween(a.axis, b.axis) <= kAngTol && std::abs(a.offset - b.offset) <= tol;
+    case SurfaceType::Cylinder:
+      return axisAngle(a.axis, b.axis) <= kAngTol && std::abs(a.radius - b.radius) <= tol &&
+             lineDistance(a.point, b.point, a.axis) <= tol;
+    case SurfaceType::Cone:
+      return angleBetween(a.axis, b.axis) <= kAngTol && std::abs(a.angle - b.angle) <= kAngTol &&
+             norm(a.point - b.point) <= tol;
+    case SurfaceType::Sphere:
+      return norm(a.point - b.point) <= tol && std::abs(a.radius - b.radius) <= tol;
+    case SurfaceType::Torus:
+      return axisAngle(a.axis, b.axis) <= kAngTol && norm(a.point - b.point) <= tol &&
+             std::abs(a.radius - b.radius) <= tol && std::abs(a.radius2 - b.radius2) <= tol;
+    case SurfaceType::Freeform: return false;  // never merged
+  }
+  return false;
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellateParams& params, TessellateResult r) {
+  TopTools_IndexedMapOfShape faceMap, solidMap;
+  TopExp::MapShapes(shape, TopAbs_FACE, faceMap);
+  TopExp::MapShapes(shape, TopAbs_SOLID, solidMap);
+  const int nf = faceMap.Extent();
+  r.brep_faces = uint32_t(nf);
+  r.solids = uint32_t(solidMap.Extent());
+
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(shape, box, Standard_False, Standard_False);
+  if (box.IsVoid()) throw Error("the shape in '" + r.source + "' has no extent; nothing to mesh");
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  r.bbox_min = {x0, y0, z0};
+  r.bbox_max = {x1, y1, z1};
+  r.diagonal = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
+  if (!(r.diagonal > 0) || !std::isfinite(r.diagonal))
+    throw Error("the shape in '" + r.source + "' has a degenerate bounding box; nothing to mesh");
+
+  double defl = 0.001 * r.diagonal;
+  if (params.linear_deflection > 0) defl = params.relative ? params.linear_deflection * r.diagonal : params.linear_deflection;
+  r.linear_deflection = defl;
+  r.angular_deflection = params.angular_deflection;
+  r.occt_relative = false;
+
+  IMeshTools_Parameters mp;
+  mp.Deflection = defl;
+  mp.Angle = params.angular_deflection;
+  mp.Relative = Standard_False;
+  mp.InParallel = params.in_parallel ? Standard_True : Standard_False;
+  BRepMesh_IncrementalMesh mesher(shape, mp);
+  r.status_flags = mesher.GetStatusFlags();
+
+  const double tol = kRelTol * r.diagonal;
+  std::vector<FaceInfo> info(nf);
+  for (int i = 0; i < nf; ++i) {
+    const TopoDS_Face& face = TopoDS::Face(faceMap(i + 1));
+    info[i] = describeFace(face, r.diagonal);
+    TopLoc_Location loc;
+    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull() || tri->NbTriangles() == 0) continue;
+    const bool reversed = face.Orientation() == TopAbs_REVERSED;
+    const gp_Trsf trsf = loc.Transformation();
+    const bool moved = !loc.IsIdentity();
+    const uint32_t base = uint32_t(r.mesh.positions.size());
+    for (int k = 1; k <= tri->NbNodes(); ++k) {
+      gp_Pnt p = tri->Node(k);
+      if (moved) p.Transform(trsf);
+      // What the STL holds: float32.
+      r.mesh.positions.push_back({double(float(p.X())), double(float(p.Y())), double(float(p.Z()))});
+    }
+    for (int k = 1; k <= tri->NbTriangles(); ++k) {
+      int n1, n2, n3;
+      tri->Triangle(k).Get(n1, n2, n3);
+      if (reversed) std::swap(n2, n3);
+      const Tri t{base + uint32_t(n1 - 1), base + uint32_t(n2 - 1), base + uint32_t(n3 - 1)};
+      const Vec3& a = r.mesh.positions[t[0]];
+      const Vec3 c = cross(r.mesh.positions[t[1]] - a, r.mesh.positions[t[2]] - a);
+      const double area2 = norm(c);
+      if (!(area2 > 0)) {
+        ++r.degenerate_skipped;
+        continue;
+      }
+      r.mesh.triangles.push_back(t);
+      r.brep_face.push_back(uint32_t(i));
+      info[i].mesh_area += 0.5 * area2;
+      ++info[i].triangles;
+    }
+  }
+
+  // Merge adjacent faces on the same analytic surface.
+  UnionFind uf(nf);
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  for (int e = 1; e <= edgeFaces.Extent(); ++e) {
+    std::vector<int> ids;
+    for (TopTools_ListOfShape::Iterator it(edgeFaces(e)); it.More(); it.Next()) {
+      const int id = faceMap.FindIndex(it.Value()) - 1;
+      if (id >= 0 && info[id].triangles > 0 && info[id].type != SurfaceType::Freeform) ids.push_back(id);
+    }
+    for (size_t a = 0; a < ids.size(); ++a)
+      for (size_t b = a + 1; b < ids.size(); ++b)
+        if (ids[a] != ids[b] && sameSurface(info[ids[a]].prim, info[ids[b]].prim, tol))
+          uf.unite(uint32_t(ids[a]), uint32_t(ids[b]));
+  }
+
+  // Segments numbered by first triangle (faces are in order, so by first face).
+  std::vector<int64_t> segOfRoot(nf, -1);
+  double totalBrepArea = 0;
+  for (const FaceInfo& fi : info) totalBrepArea += fi.brep_area;
+  for (int i = 0; i < nf; ++i) {
+    const FaceInfo& fi = info[i];
+    if (fi.triangles == 0) {
+      r.faces_without_triangles.push_back(uint32_t(i));
+    } else {
+      const uint32_t root = uf.find(uint32_t(i));
+      if (segOfRoot[root] < 0) {
+        segOfRoot[root] = int64_t(r.segments.size());
+        StepSegment s;
+        s.id = uint32_t(r.segments.size());
+        s.type = fi.type;
+        s.occt_type = fi.occt_type;
+        s.params = fi.prim;
+        r.segments.push_back(std::move(s));
+      }
+      StepSegment& s = r.segments[size_t(segOfRoot[root])];
+      s.faces.push_back(uint32_t(i));
+      s.recognized = s.recognized || fi.recognized;
+      s.triangles += fi.triangles;
+      s.area += fi.mesh_area;
+      s.brep_area += fi.brep_area;
+    }
+    // Faces under 1e-5 of the part's B-rep area are left out (inferred from
+    // the shipped ground truth, which lists no such slivers).
+    if (fi.brep_area >= 1e-5 * totalBrepArea && std::abs(fi.mesh_area - fi.brep_area) > 0.05 * std::abs(fi.brep_area))
+      r.mesh_area_mismatch.push_back({uint32_t(i), fi.mesh_area, fi.brep_area});
+  }
+  r.segment.resize(r.brep_face.size());
+  r.type.resize(r.brep_face.size());
+  for (size_t t = 0; t < r.brep_face.size(); ++t) {
+    const uint32_t f = r.brep_face[t];
+    r.segment[t] = uint32_t(segOfRoot[uf.find(f)]);
+    r.type[t] = info[f].type;
+  }
+
+  // A cylinder's axis point is the foot of the segment's area centroid on
+  // the axis (the stored location is arbitrary along the axis).
+  std::vector<Vec3> moment(r.segments.size());
+  std::vector<double> segArea(r.segments.size(), 0.0);
+  for (size_t t = 0; t < r.segment.size(); ++t) {
+    const uint32_t s = r.segment[t];
+    if (r.segments[s].type != SurfaceType::Cylinder) continue;
+    const Vec3 &a = r.mesh.corner(t, 0), &b = r.mesh.corner(t, 1), &c = r.mesh.corner(t, 2);
+    const double ar = 0.5 * norm(cross(b - a, c - a));
+    moment[s] += ((a + b + c) / 3.0) * ar;
+    segArea[s] += ar;
+  }
+  for (size_t s = 0; s < r.segments.size(); ++s) {
+    Primitive& p = r.segments[s].params;
+    if (p.type != SurfaceType::Cylinder || !(segArea[s] > 0)) continue;
+    const Vec3 centroid = moment[s] / segArea[s];
+    p.point = p.point + p.axis * dot(centroid - p.point, p.axis);
+  }
+  return r;
+}
+
+}  // namespace
+
+TessellateResult tessellateStep(const std::string& path, const TessellateParams& params) {
+  if (!(params.angular_deflection > 0) || !std::isfinite(params.angular_deflection))
+    throw Error("angular deflection must be a positive number of radians (default 0.5)");
+  if (std::isnan(params.linear_deflection) || !std::isfinite(params.linear_deflection))
+    throw Error("linear deflection must be a finite number (<= 0 for the default, 0.001 of the diagonal)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error("cannot open '" + path + "': no such file");
+  if (std::filesystem::file_size(path, ec) == 0) throw Error("'" + path + "' is empty; expected a STEP file");
+  silenceOcct();
+  // OCCT's STEP settings (Interface_Static) are process-wide.
+  static std::mutex readMutex;
+  std::lock_guard<std::mutex> lock(readMutex);
+  TessellateResult r;
+  r.source = fileName(path);
+  try {
+    TopoDS_Shape shape = readStep(path, 1);
+    if (countFaces(shape) == 0) shape = readStep(path, 0);
+    if (countFaces(shape) == 0)
+      throw Error("'" + path + "' holds no B-rep faces (only wireframe, points or assembly structure?); "
+                  "nothing to tessellate");
+    BRepTools::Clean(shape);
+    return tessellateShape(shape, params, std::move(r));
+  } catch (const Standard_Failure& e) {
+    throw Error("Open CASCADE failed on '" + path + "': " + std::string(e.GetMessageString()) +
+                "; the file may be corrupt");
+  }
+}
+
+}  // namespace cadseg
