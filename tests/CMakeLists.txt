@@ -8,7 +8,10 @@ add_executable(cadseg_tests ${CADSEG_TEST_SOURCES})
 target_include_directories(cadseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cadseg_tests PRIVATE cadseg GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
 if(TARGET cadseg_step)
-  target_link_libraries(cadseg_tests PRIVATE cadseg_step)
+  # tests/step builds its analytic STEP fixtures with OCCT itself.
+  target_include_directories(cadseg_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(cadseg_tests PRIVATE cadseg_step TKSTEP TKXSBase TKBO TKPrim TKTopAlgo TKBRep TKGeomBase
+                        TKG3d TKMath TKernel)
 endif()
 target_compile_definitions(cadseg_tests PRIVATE
   CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}"

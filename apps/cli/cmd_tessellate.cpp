@@ -33,8 +33,13 @@ const char* kDescription =
     "Every face of every shape is read (solids, shells, free faces). Surface type follows the geometry:\n"
     "a B-spline or other freeform face that is exactly flat is a plane. Adjacent faces on the same\n"
     "analytic surface form one segment (within 1e-6 of the bounding-box diagonal, 1e-6 rad).\n"
-    "Score a segmentation against it with `cadseg eval` or score.py. Files are written atomically;\n"
-    "on an error (unreadable file, no B-rep faces) nothing is written and the exit code is 2.";
+    "Files are written atomically; on an error (unreadable file, no B-rep faces) nothing is written and\n"
+    "the exit code is 2. Faces the mesher leaves empty are reported on stderr and are in no segment.\n"
+    "Defaults reproduce the shipped ground truth (data/real). Finer meshes: curved faces refine with\n"
+    "both deflections, flat faces only as their edges do.\n"
+    "Examples:\n"
+    "  cadseg tessellate part.step -o part\n"
+    "  cadseg tessellate part.step -o fine --linear-deflection 0.00002 --relative --angular-deflection 0.05";
 
 CLI::App* setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("tessellate", "Mesh a STEP file with OCCT and write STL + ground truth labels");
@@ -48,7 +53,8 @@ CLI::App* setup(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--relative", opt.relative, "--linear-deflection is a fraction of the bounding-box diagonal");
   cmd->add_option("--angular-deflection", opt.angular_deflection,
-                  "Largest angle between the normals of adjacent triangles' surface points, radians")
+                  "Angular deflection (OCCT's Angle), radians: the largest angle between surface normals that one "
+                  "triangle or edge segment spans")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
