@@ -23,8 +23,9 @@ if(CADSEG_HAVE_OCCT)
   file(GLOB CADSEG_STEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/step/*.cpp)
   if(CADSEG_STEP_SOURCES)
     add_library(cadseg_step ${CADSEG_STEP_SOURCES})
-    target_include_directories(cadseg_step PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                               SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+    target_include_directories(cadseg_step PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # SYSTEM: OCCT's headers trip -Wdeprecated warnings we cannot fix.
+    target_include_directories(cadseg_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
     target_link_libraries(cadseg_step PUBLIC cadseg PRIVATE TKSTEP TKXSBase TKBRep TKMesh TKTopAlgo TKGeomBase
                           TKGeomAlgo TKG3d TKG2d TKMath TKernel TKShHealing TKBO nlohmann_json::nlohmann_json fmt::fmt)
     target_compile_definitions(cadseg_step PUBLIC CADSEG_HAVE_OCCT=1)

@@ -10,10 +10,6 @@
 #include "cadseg/step.h"
 
 namespace cadseg {
-namespace step_tmp {  // TEMPORARY until io.h writers land on main
-void writeFileAtomic(const std::string& path, std::string_view content);
-std::string encodeStlBinary(const Mesh& mesh, std::string_view header);
-}  // namespace step_tmp
 namespace {
 
 const char* typeName(SurfaceType t) {
@@ -37,7 +33,16 @@ std::string num(double x) {
   if (s == "-0") s = "0";
   return s;
 }
-std::string vec(const Vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+std::string vec(const Vec3& v) {
+  std::string o = "[";
+  o += num(v.x);
+  o += ", ";
+  o += num(v.y);
+  o += ", ";
+  o += num(v.z);
+  o += "]";
+  return o;
+}
 std::string quoted(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
@@ -77,7 +82,10 @@ std::string paramsJson(const StepSegment& s) {
 template <class T>
 std::string intList(const std::vector<T>& v) {
   std::string o = "[";
-  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + std::to_string(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) o += ", ";
+    o += std::to_string(v[i]);
+  }
   return o + "]";
 }
 
@@ -113,7 +121,8 @@ std::string encodeGtJson(const TessellateResult& r) {
   o += "  \"mesh_area_mismatch\": [";
   for (size_t i = 0; i < r.mesh_area_mismatch.size(); ++i) {
     const auto& m = r.mesh_area_mismatch[i];
-    o += (i ? ", " : "") + std::string("{\"face\": ") + std::to_string(m.face) + ", \"mesh_area\": " + num(m.mesh_area) +
+    if (i) o += ", ";
+    o += "{\"face\": " + std::to_string(m.face) + ", \"mesh_area\": " + num(m.mesh_area) +
          ", \"brep_area\": " + num(m.brep_area) + "}";
   }
   o += "],\n";
@@ -138,11 +147,11 @@ void writeTessellation(const TessellateResult& r, const std::string& prefix) {
   const std::string files[3] = {prefix + ".stl", prefix + ".gt.txt", prefix + ".gt.json"};
   int written = 0;
   try {
-    step_tmp::writeFileAtomic(files[0], step_tmp::encodeStlBinary(r.mesh, "cadseg tessellate binary STL, faces in B-rep order"));
+    writeFileAtomic(files[0], encodeStlBinary(r.mesh, "cadseg tessellate binary STL, faces in B-rep order"));
     ++written;
-    step_tmp::writeFileAtomic(files[1], encodeGtText(r));
+    writeFileAtomic(files[1], encodeGtText(r));
     ++written;
-    step_tmp::writeFileAtomic(files[2], encodeGtJson(r));
+    writeFileAtomic(files[2], encodeGtJson(r));
     ++written;
   } catch (...) {
     std::error_code ec;
