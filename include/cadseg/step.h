@@ -57,7 +57,8 @@ struct StepSegment {
   double brep_area = 0;         // exact B-rep area of its faces
   // Parameters of the first face's surface (conventions of segmentation.h):
   //   Plane: axis = outward unit normal, offset = d (dot(axis, x) = d)
-  //   Cylinder: point = axis point, axis = axis direction (as stored), radius
+  //   Cylinder: point = foot on the axis of the segment's mesh area centroid,
+  //             axis = axis direction (as stored), radius
   //   Cone: point = apex, axis = from the apex into the face, angle = half-angle
   //   Sphere: point = centre, radius; Torus: point, axis, radius = major,
   //   radius2 = minor; Freeform: none.
@@ -89,7 +90,9 @@ struct TessellateResult {
   bool occt_relative = false;
   int status_flags = 0;            // BRepMesh_IncrementalMesh::GetStatusFlags()
   uint64_t degenerate_skipped = 0; // triangles dropped for zero float32 area
-  // Faces whose mesh area is more than 5% off the B-rep area.
+  // Faces whose mesh area is more than 5% off the B-rep area, among faces of
+  // at least 1e-5 of the part's B-rep area (the shipped files list no
+  // smaller slivers; threshold inferred from them).
   std::vector<FaceAreaMismatch> mesh_area_mismatch;
   std::vector<uint32_t> faces_without_triangles;  // in no segment
 };

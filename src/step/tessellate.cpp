@@ -314,7 +314,12 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
   std::vector<FaceInfo> info(nf);
   for (int i = 0; i < nf; ++i) {
     const TopoDS_Face& face = TopoDS::Face(faceMap(i + 1));
-    info[i] = describeFace(face, r.diagonal);
+    try {
+      info[i] = describeFace(face, r.diagonal);
+    } catch (const Standard_Failure&) {
+      info[i] = FaceInfo{};  // no usable surface: freeform, never merged
+      info[i].occt_type = "GeomAbs_OtherSurface";
+    }
     TopLoc_Location loc;
     const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) continue;
@@ -331,6 +336,10 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
     for (int k = 1; k <= tri->NbTriangles(); ++k) {
       int n1, n2, n3;
       tri->Triangle(k).Get(n1, n2, n3);
+      if (std::min({n1, n2, n3}) < 1 || std::max({n1, n2, n3}) > tri->NbNodes()) {
+        ++r.degenerate_skipped;  // never from BRepMesh; guards a foreign triangulation
+        continue;
+      }
       if (reversed) std::swap(n2, n3);
       const Tri t{base + uint32_t(n1 - 1), base + uint32_t(n2 - 1), base + uint32_t(n3 - 1)};
       const Vec3& a = r.mesh.positions[t[0]];

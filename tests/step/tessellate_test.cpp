@@ -191,6 +191,20 @@ TEST_F(TempDir, EmptyAndMissingFilesAreErrors) {
   EXPECT_THROW(tessellateStep((dir / "missing.step").string()), Error);
 }
 
+TEST_F(TempDir, TruncatedStepNeverCrashes) {
+  const std::string step = kReal + "occt__screw.step";
+  if (!fs::exists(step)) GTEST_SKIP() << "shared data absent";
+  const std::string full = slurp(step);
+  for (double keep : {0.05, 0.5, 0.9}) {
+    const std::string p = write("cut.step", full.substr(0, size_t(keep * full.size())));
+    try {
+      const TessellateResult r = tessellateStep(p);
+      EXPECT_EQ(r.segment.size(), r.mesh.numFaces());  // a partial model may still mesh
+    } catch (const Error&) {
+    }
+  }
+}
+
 TEST_F(TempDir, BadParamsAreErrors) {
   TessellateParams p;
   p.angular_deflection = 0;
