@@ -127,7 +127,9 @@ TEST(StepFixture, TypesParametersAndOrientation) {
     volume += dot(a, cross(b, c)) / 6;
     const StepSegment& s = r.segments[r.segment[t]];
     const Vec3 n = faceNormal(r.mesh, t), m = faceCentroid(r.mesh, t);
-    if (s.type == SurfaceType::Sphere) EXPECT_GT(dot(n, m - s.params.point), 0);
+    if (s.type == SurfaceType::Sphere) {
+      EXPECT_GT(dot(n, m - s.params.point), 0);
+    }
     if (s.type == SurfaceType::Cylinder) {  // the hole: normals point at the axis
       const Vec3 radial{m.x - 5, m.y - 10, 0};
       EXPECT_LT(dot(n, radial), 0);
