@@ -11,19 +11,73 @@
 
 namespace cadseg {
 
+// Every number of paper §4 is a parameter with the paper's value as default;
+// the ones the paper leaves open and cadseg's additions say so. Lengths are
+// in the scaled frame of §3 (bounding box's longest edge = 1).
 struct SparseParams {
-  double alpha_p = 1.0 - 1e-5;     // α_p: n·n_patch above this joins a planar patch (§4.1)
-  double needle_ratio = 15.0;      // §4.1: needle triangle edge ratio
-  double merge_angle_deg = 1.0;    // §4.2: accumulator normals within this merge
-  double merge_rho = 0.01;         // §4.2: |Δρ| below this merge
-  uint32_t accept_votes = 1000;    // §4.2: samples merged into one plane to accept it
-  double on_plane_dist = 0.035;    // §4.2: Gauss points within this lie on the plane
-  uint32_t min_points = 6;         // §4.2: stop below this many points (left or on a plane)
-  double great_circle_rho = 0.0175;// |ρ| below this: great circle (cylinder), else cone
-  uint32_t max_samples_per_plane = 20000; // cap: see src/sparse/hough.cpp for what happens at it
-  double alpha_angle_deg = 20.0;   // α_angle (§4.3)
-  double alpha_area = 5.0;         // α_area (§4.3)
+  // §4.1
+  double alpha_p = 1.0 - 1e-5;     // α_p: n·n_patch above this joins a planar patch
+  double needle_ratio = 15.0;      // needle triangle: longest/shortest edge above this
+  // §4.2 randomized Hough transform on the Gauss sphere
+  double merge_angle_deg = 1.0;    // accumulator normals within this merge
+  double merge_rho = 0.01;         // |Δρ| below this merge
+  uint32_t accept_votes = 1000;    // a plane is accepted when more samples than this merged
+  double on_plane_dist = 0.035;    // Gauss points within this distance lie on the plane
+  uint32_t min_points = 6;         // stop below this many points left / on a new plane
+  // Open in the paper: |ρ| below this is a great circle (cylinder), else a
+  // small circle (cone). sin(1°): with type_by_fit (default) the 3-D fits
+  // decide instead, so that cones of half-angle under 1–2° are still cones.
+  double great_circle_rho = 0.0175;
+  // Open in the paper: samples per plane before giving up on 1000 votes.
+  // At the cap the accumulator point with the most votes is taken; the
+  // stop rule (fewer than min_points new points on it) then ends the loop.
+  uint32_t max_samples_per_plane = 20000;
+  // cadseg sampling (see src/sparse/hough.cpp): bursts of local_burst
+  // triples among a seed patch and the active patches within local_rings
+  // rings of it (0: uniform triples, the paper). Patches with more than
+  // local_max_degree neighbours are not expanded through; at most
+  // local_max_patches are collected.
+  uint32_t local_rings = 4;
+  uint32_t local_burst = 2000;
+  uint32_t seedless_samples = 2000;  // the cap once no burst seed is left
+  // cadseg: refit an accepted plane by least squares to its active points.
+  bool refine_plane = true;
+  uint32_t local_max_patches = 64;
+  uint32_t local_max_degree = 16;
+  // §4.3
+  double alpha_angle_deg = 20.0;   // α_angle
+  double alpha_area = 5.0;         // α_area
+  bool paper_leftover_rules = true;// the three rules for patches left alone
   uint64_t seed = 1;               // RHT sampling seed
+  // cadseg, beyond the paper (each false gives the paper's behaviour):
+  // type_by_fit: choose cylinder/cone (and plane) by 3-D least-squares fits
+  //   of the region instead of |ρ| alone; cone when its RMS is below
+  //   cone_rms_gain times the cylinder's.
+  bool type_by_fit = true;
+  double cone_rms_gain = 0.5;
+  // verify_curved: patches of a curved region farther from its fitted
+  //   surface than the tolerance leave it (they become planes).
+  bool verify_curved = true;
+  // With type_by_fit or verify_curved: a group whose fitted axis is more than
+  // axis_agree_deg off its circle's normal is a piece of another surface
+  // (great circles cross every other one) and is left to later circles.
+  double axis_agree_deg = 3.0;
+  // release_unclaimed: after a circle is merged, only the Gauss points it
+  //   made part of a curved region leave the sampling (paper: all points on
+  //   the circle); when it claimed none, all leave. Needed with many axes.
+  bool release_unclaimed = true;
+  // merge_coplanar: adjacent plane patches on one plane (vertices within the
+  //   tolerance) form one plane region.
+  bool merge_coplanar = true;
+  // grow_regions: faces in no region (dense, unclaimed) adjacent to a region
+  //   join it when their vertices lie on its surface and their normal agrees
+  //   within grow_angle_deg.
+  bool grow_regions = true;
+  double grow_angle_deg = 10.0;
+  // Tolerance "on the surface": max(fit_abs_tol, fit_rel_tol * size), size
+  // the longest edge of the face (or the patch's box diagonal).
+  double fit_abs_tol = 2e-6;
+  double fit_rel_tol = 1e-3;
 };
 
 struct SparseResult {
@@ -34,6 +88,8 @@ struct SparseResult {
   std::vector<uint32_t> unassigned_sparse;
   size_t initial_patches = 0;      // §4.1 patches (incl. unmerged single faces)
   size_t hough_planes = 0;         // §4.2 accepted Gauss-sphere planes
+  size_t hough_capped = 0;         // of which accepted at the sample cap
+  size_t hough_samples = 0;        // samples drawn in all
 };
 
 // scaled: the mesh in the §3 frame; dense: per-face flag from §3.

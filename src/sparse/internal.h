@@ -1,0 +1,69 @@
+// Internals shared by the §4 sparse-region files (not public API).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/mesh.h"
+#include "cadseg/sparse.h"
+
+namespace cadseg::sparse_detail {
+
+// §4.1 planar patches.
+struct Patches {
+  std::vector<int32_t> patch_of_face;         // -1: dense face in no patch
+  std::vector<std::vector<uint32_t>> faces;   // per patch, ascending face ids
+  std::vector<Vec3> normal;                   // unit, area-weighted mean of the faces' normals
+  std::vector<double> area;
+  std::vector<std::vector<uint32_t>> nbrs;    // adjacent patches, ascending, unique
+  size_t size() const { return faces.size(); }
+};
+
+Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<uint8_t>& dense,
+                     const std::vector<Vec3>& fnormal, const std::vector<double>& farea, const SparseParams& p);
+
+// §4.2 one accepted plane (n, rho) on the Gauss sphere and the Gauss points
+// (patch ids) within on_plane_dist of it, recognised earlier ones included.
+struct GaussPlane {
+  Vec3 n;
+  double rho = 0;
+  uint32_t votes = 0;
+  bool capped = false;                   // accepted at the sample cap, not by votes
+  uint32_t samples = 0;                  // samples drawn for it
+  std::vector<uint32_t> points;          // ascending patch ids
+};
+
+// Called on each accepted plane (its index in the result) before the next
+// one is sought; returns the Gauss points to take out of the sampling, or
+// nullopt for all of plane.points (the paper).
+using PlaneSink = std::function<std::optional<std::vector<uint32_t>>(const GaussPlane& plane, uint32_t index)>;
+std::vector<GaussPlane> houghPlanes(const Patches& patches, const SparseParams& p, const PlaneSink& sink = {});
+
+// §4.3 output: groups of patches that form one curved surface, in the
+// order found; patches in no group are planes.
+struct CurvedGroup {
+  std::vector<uint32_t> patches;  // ascending
+  uint32_t plane = 0;             // index of the Gauss plane it came from
+  SurfaceType type = SurfaceType::Cylinder;
+  Primitive fit;
+};
+
+// accept(group): types and fits a group, may drop patches from it (they
+// stay candidates for later circles); false: the group is no curved surface
+// and all its patches stay candidates. Without a callback every group is
+// kept (the paper) and typed by |ρ| against great_circle_rho.
+using GroupCheck = std::function<bool(CurvedGroup&)>;
+// One circle: candidates are plane.points with curved[q] == 0; the patches
+// of the groups returned get curved[q] = 1.
+std::vector<CurvedGroup> mergeCircle(const Patches& patches, const GaussPlane& plane, uint32_t plane_index,
+                                     std::vector<uint8_t>& curved, const SparseParams& p, const GroupCheck& accept);
+
+// Portable deterministic random numbers: std::mt19937_64 words mapped to a
+// range by multiply-shift (no std distributions, whose output varies).
+inline uint64_t mulhi64(uint64_t a, uint64_t b) {
+  return uint64_t((static_cast<unsigned __int128>(a) * b) >> 64);
+}
+
+}  // namespace cadseg::sparse_detail

@@ -1,0 +1,331 @@
+// Least-squares fits of planes, cylinders and cones (used by paper §4 to
+// give each sparse region its parameters; fit.h). Sphere and torus fits
+// live in fit_sphere.cpp / fit_torus.cpp.
+//
+// Cylinder and cone: an initial axis from the normals (Gauss map: the
+// normals of a cylinder lie on a great circle, those of a cone on a small
+// circle, so the axis is the normal of the plane through them), a circle fit
+// of the points projected along it, then Levenberg–Marquardt on the true
+// geometric distances. The cone is parametrised by a point on the axis near
+// the data, the radius there and the slope tan(half-angle), so that a cone of
+// nearly zero half-angle stays well conditioned. Every result is checked for
+// finiteness; std::nullopt when undetermined.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "cadseg/fit.h"
+
+namespace cadseg {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::MatrixXd;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+Vector3d E(const Vec3& v) { return {v.x, v.y, v.z}; }
+Vec3 V(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Primitive& p) {
+  return finite(p.point) && finite(p.axis) && std::isfinite(p.radius) && std::isfinite(p.radius2) &&
+         std::isfinite(p.angle) && std::isfinite(p.offset);
+}
+
+Vec3 centroid(const std::vector<Vec3>& pts) {
+  Vec3 c{};
+  for (const Vec3& p : pts) c += p;
+  return c / double(pts.size());
+}
+
+void basis(const Vec3& a, Vec3& e1, Vec3& e2) {
+  const Vec3 t = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  e1 = normalized(cross(a, t));
+  e2 = cross(a, e1);
+}
+
+// Eigenvector of the smallest eigenvalue of sum (x - m)(x - m)^T (m: mean
+// when centre, else zero).
+Vec3 smallestDirection(const std::vector<Vec3>& xs, bool centre, double* ratio = nullptr) {
+  Vector3d m = Vector3d::Zero();
+  if (centre) {
+    for (const Vec3& x : xs) m += E(x);
+    m /= double(xs.size());
+  }
+  Matrix3d C = Matrix3d::Zero();
+  for (const Vec3& x : xs) {
+    const Vector3d d = E(x) - m;
+    C += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
+  if (ratio) *ratio = es.eigenvalues()(2) > 0 ? es.eigenvalues()(0) / es.eigenvalues()(2) : 1.0;
+  return V(es.eigenvectors().col(0));
+}
+
+// Kasa circle fit of 2-D points; false if degenerate.
+bool fitCircle2(const std::vector<double>& u, const std::vector<double>& v, double& cu, double& cv, double& r) {
+  const size_t n = u.size();
+  if (n < 3) return false;
+  double mu = 0, mv = 0;
+  for (size_t i = 0; i < n; ++i) mu += u[i], mv += v[i];
+  mu /= double(n), mv /= double(n);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const double x = u[i] - mu, y = v[i] - mv;
+    const Eigen::Vector3d row(x, y, 1.0);
+    A += row * row.transpose();
+    b += row * (x * x + y * y);
+  }
+  Eigen::Vector3d s = A.ldlt().solve(b);
+  if (!s.allFinite()) return false;
+  cu = mu + s(0) / 2, cv = mv + s(1) / 2;
+  const double r2 = s(2) + s(0) * s(0) / 4 + s(1) * s(1) / 4;
+  if (!(r2 > 0) || !std::isfinite(r2)) return false;
+  r = std::sqrt(r2);
+  return true;
+}
+
+// Levenberg–Marquardt with a forward-difference Jacobian. residual(x, r)
+// fills r (size m). Returns the final x; rebase(x) lets the caller move the
+// parametrisation origin after accepted steps (returns the new x).
+VectorXd levenbergMarquardt(VectorXd x, int m, const std::function<void(const VectorXd&, VectorXd&)>& residual,
+                            const std::function<VectorXd(const VectorXd&)>& rebase, int max_iter = 50) {
+  VectorXd r(m), r2(m);
+  residual(x, r);
+  double cost = r.squaredNorm();
+  double lambda = 1e-3;
+  const int n = int(x.size());
+  MatrixXd J(m, n);
+  for (int it = 0; it < max_iter && cost > 0; ++it) {
+    for (int j = 0; j < n; ++j) {
+      VectorXd xp = x;
+      const double h = 1e-7 * std::max(1.0, std::fabs(x(j)));
+      xp(j) += h;
+      residual(xp, r2);
+      J.col(j) = (r2 - r) / h;
+    }
+    const MatrixXd JtJ = J.transpose() * J;
+    const VectorXd g = J.transpose() * r;
+    bool improved = false;
+    for (int tries = 0; tries < 10; ++tries) {
+      MatrixXd A = JtJ;
+      for (int j = 0; j < n; ++j) A(j, j) += lambda * std::max(JtJ(j, j), 1e-12);
+      const VectorXd dx = A.ldlt().solve(-g);
+      if (!dx.allFinite()) { lambda *= 10; continue; }
+      VectorXd xn = x + dx;
+      residual(xn, r2);
+      const double c2 = r2.squaredNorm();
+      if (std::isfinite(c2) && c2 < cost) {
+        const double rel = (cost - c2) / cost;
+        x = rebase(xn);
+        residual(x, r);
+        cost = r.squaredNorm();
+        lambda = std::max(lambda / 10, 1e-12);
+        improved = true;
+        if (rel < 1e-12 || dx.norm() < 1e-14) return x;
+        break;
+      }
+      lambda *= 10;
+    }
+    if (!improved) break;
+  }
+  return x;
+}
+
+// Deterministic subsample to at most cap points (stride), with normals.
+void subsample(const std::vector<Vec3>& pts, const std::vector<Vec3>& nrm, size_t cap, std::vector<Vec3>& p_out,
+               std::vector<Vec3>& n_out) {
+  if (pts.size() <= cap) {
+    p_out = pts;
+    n_out = nrm;
+    return;
+  }
+  p_out.clear();
+  n_out.clear();
+  for (size_t k = 0; k < cap; ++k) {
+    const size_t i = k * pts.size() / cap;
+    p_out.push_back(pts[i]);
+    if (nrm.size() == pts.size()) n_out.push_back(nrm[i]);
+  }
+}
+
+constexpr size_t kMaxFitPoints = 3000;
+
+// Initial axis candidates: hint, normals' Gauss-map plane, else the three
+// principal directions of the points.
+std::vector<Vec3> axisCandidates(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, const Vec3& hint,
+                                 bool centre_normals) {
+  std::vector<Vec3> c;
+  if (norm2(hint) > 0) c.push_back(normalized(hint));
+  if (normals.size() == pts.size() && normals.size() >= 3) {
+    const Vec3 a = smallestDirection(normals, centre_normals);
+    if (norm2(a) > 0) c.push_back(a);
+  }
+  if (c.empty()) {
+    Vector3d m = E(centroid(pts));
+    Matrix3d C = Matrix3d::Zero();
+    for (const Vec3& p : pts) C += (E(p) - m) * (E(p) - m).transpose();
+    Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
+    for (int k = 0; k < 3; ++k) c.push_back(V(es.eigenvectors().col(k)));
+  }
+  return c;
+}
+
+// Axis a0 perturbed by (x0, x1) in its tangent plane.
+Vec3 perturbedAxis(const Vec3& a0, const Vec3& e1, const Vec3& e2, double x0, double x1) {
+  return normalized(a0 + e1 * x0 + e2 * x1);
+}
+
+}  // namespace
+
+std::optional<FitResult> fitPlane(const std::vector<Vec3>& pts, const std::vector<double>& w) {
+  if (pts.size() < 3) return std::nullopt;
+  const bool weighted = w.size() == pts.size();
+  Vector3d m = Vector3d::Zero();
+  double ws = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double wi = weighted ? w[i] : 1.0;
+    m += wi * E(pts[i]);
+    ws += wi;
+  }
+  if (!(ws > 0)) return std::nullopt;
+  m /= ws;
+  Matrix3d C = Matrix3d::Zero();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Vector3d d = E(pts[i]) - m;
+    C += (weighted ? w[i] : 1.0) * d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
+  // Undetermined when the points are (nearly) collinear.
+  if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2))) return std::nullopt;
+  Primitive p;
+  p.type = SurfaceType::Plane;
+  p.axis = normalized(V(es.eigenvectors().col(0)));
+  p.offset = dot(p.axis, V(m));
+  p.point = V(m);
+  if (!finite(p) || norm2(p.axis) == 0) return std::nullopt;
+  return evaluateFit(p, pts);
+}
+
+std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std::vector<Vec3>& normals_in,
+                                     const Vec3& axis_hint) {
+  if (pts_in.size() < 5) return std::nullopt;
+  std::vector<Vec3> pts, normals;
+  subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
+  const Vec3 c0 = centroid(pts);
+  std::optional<FitResult> best;
+  for (const Vec3& a0 : axisCandidates(pts, normals, axis_hint, false)) {
+    Vec3 e1, e2;
+    basis(a0, e1, e2);
+    std::vector<double> u(pts.size()), v(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
+    double cu, cv, r;
+    if (!fitCircle2(u, v, cu, cv, r)) continue;
+    // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius].
+    Vec3 A0 = a0, B1 = e1, B2 = e2, C0 = c0 + e1 * cu + e2 * cv;
+    VectorXd x(5);
+    x << 0, 0, 0, 0, r;
+    auto residual = [&](const VectorXd& p, VectorXd& res) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
+      const Vec3 c = C0 + B1 * p(2) + B2 * p(3);
+      for (size_t i = 0; i < pts.size(); ++i) {
+        const Vec3 d = pts[i] - c;
+        res(Eigen::Index(i)) = norm(d - a * dot(d, a)) - p(4);
+      }
+    };
+    auto rebase = [&](const VectorXd& p) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
+      C0 = C0 + B1 * p(2) + B2 * p(3);
+      A0 = a;
+      basis(A0, B1, B2);
+      VectorXd q(5);
+      q << 0, 0, 0, 0, p(4);
+      return q;
+    };
+    x = levenbergMarquardt(x, int(pts.size()), residual, rebase);
+    Primitive pr;
+    pr.type = SurfaceType::Cylinder;
+    pr.axis = perturbedAxis(A0, B1, B2, x(0), x(1));
+    const Vec3 c = C0 + B1 * x(2) + B2 * x(3);
+    // Axis point: the foot of the data centroid on the axis.
+    pr.point = c + pr.axis * dot(c0 - c, pr.axis);
+    pr.radius = std::fabs(x(4));
+    if (!finite(pr) || norm2(pr.axis) == 0 || !(pr.radius > 0)) continue;
+    FitResult fr = evaluateFit(pr, pts_in);
+    if (!best || fr.rms < best->rms) best = fr;
+  }
+  return best;
+}
+
+std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vector<Vec3>& normals_in,
+                                 const Vec3& axis_hint) {
+  if (pts_in.size() < 6) return std::nullopt;
+  std::vector<Vec3> pts, normals;
+  subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
+  const Vec3 c0 = centroid(pts);
+  std::optional<FitResult> best;
+  for (const Vec3& a0 : axisCandidates(pts, normals, axis_hint, true)) {
+    Vec3 e1, e2;
+    basis(a0, e1, e2);
+    std::vector<double> u(pts.size()), v(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
+    double cu, cv, r;
+    if (!fitCircle2(u, v, cu, cv, r)) continue;
+    Vec3 C0 = c0 + e1 * cu + e2 * cv;
+    // Linear fit of radial distance d against height h: d = r0 + t h.
+    double sh = 0, sd = 0, shh = 0, shd = 0;
+    const double n = double(pts.size());
+    for (const Vec3& p : pts) {
+      const Vec3 d = p - C0;
+      const double h = dot(d, a0);
+      const double rd = norm(d - a0 * h);
+      sh += h, sd += rd, shh += h * h, shd += h * rd;
+    }
+    const double den = n * shh - sh * sh;
+    double t = den > 1e-300 ? (n * shd - sh * sd) / den : 0.0;
+    double r0 = (sd - t * sh) / n;
+    if (!std::isfinite(t) || !std::isfinite(r0)) t = 0, r0 = r;
+    Vec3 A0 = a0, B1 = e1, B2 = e2;
+    // x = [axis tilt (2), centre offset (2), radius at centre r0, slope t].
+    VectorXd x(6);
+    x << 0, 0, 0, 0, r0, t;
+    auto residual = [&](const VectorXd& p, VectorXd& res) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
+      const Vec3 c = C0 + B1 * p(2) + B2 * p(3);
+      const double cs = 1.0 / std::sqrt(1.0 + p(5) * p(5));
+      for (size_t i = 0; i < pts.size(); ++i) {
+        const Vec3 d = pts[i] - c;
+        const double h = dot(d, a);
+        res(Eigen::Index(i)) = (norm(d - a * h) - (p(4) + p(5) * h)) * cs;
+      }
+    };
+    auto rebase = [&](const VectorXd& p) {
+      A0 = perturbedAxis(A0, B1, B2, p(0), p(1));
+      C0 = C0 + B1 * p(2) + B2 * p(3);
+      basis(A0, B1, B2);
+      VectorXd q(6);
+      q << 0, 0, 0, 0, p(4), p(5);
+      return q;
+    };
+    x = levenbergMarquardt(x, int(pts.size()), residual, rebase);
+    const Vec3 a = perturbedAxis(A0, B1, B2, x(0), x(1));
+    const Vec3 c = C0 + B1 * x(2) + B2 * x(3);
+    const double r0f = x(4), tf = x(5);
+    // A cone needs a real slope; a zero slope is a cylinder (undetermined apex).
+    if (!(std::fabs(tf) > 1e-9) || !std::isfinite(tf) || !std::isfinite(r0f)) continue;
+    Primitive pr;
+    pr.type = SurfaceType::Cone;
+    pr.point = c - a * (r0f / tf);
+    pr.axis = tf > 0 ? a : -a;
+    pr.angle = std::atan(std::fabs(tf));
+    if (!finite(pr) || norm2(pr.axis) == 0) continue;
+    FitResult fr = evaluateFit(pr, pts_in);
+    if (!best || fr.rms < best->rms) best = fr;
+  }
+  return best;
+}
+
+}  // namespace cadseg
