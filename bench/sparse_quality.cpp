@@ -155,6 +155,19 @@ int main(int argc, char** argv) {
           std::printf("    weak gt %lld %s area %.3g%% iou %.3f best region %d (%s)\n", (long long)g, gtype[g].c_str(),
                       100 * ga[g] / std::max(1e-300, [&] { double t = 0; for (auto& [k, v] : ga) t += v; return t; }()),
                       iou, pr, pr >= 0 && size_t(pr) < ptype.size() ? ptype[pr].c_str() : "-");
+          // Where the segment's faces went, and what the best region holds.
+          std::map<int32_t, int> to;
+          std::map<int64_t, int> from;
+          size_t nf = 0, nd = 0;
+          for (size_t f = 0; f < F; ++f) {
+            if (gt.id[f] == g) ++to[pred[f]], ++nf, nd += dense[f] ? 0 : 1;
+            if (pred[f] == pr) ++from[gt.id[f]];
+          }
+          std::string a = "      faces " + std::to_string(nf) + " -> ";
+          for (auto& [k, v] : to) a += std::to_string(k) + ":" + std::to_string(v) + "(" + (k >= 0 ? ptype[k] : "-") + ") ";
+          a += "| region holds ";
+          for (auto& [k, v] : from) a += std::to_string(k) + ":" + std::to_string(v) + "(" + gtype[k] + ") ";
+          std::printf("%s\n", a.substr(0, 400).c_str());
         }
       }
     }

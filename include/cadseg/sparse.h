@@ -39,6 +39,7 @@ struct SparseParams {
   // local_max_patches are collected.
   uint32_t local_rings = 4;
   uint32_t local_burst = 2000;
+  uint32_t local_focus = 8;        // repeats of a burst that found a circle (hough.cpp)
   uint32_t seedless_samples = 2000;  // the cap once no burst seed is left
   // cadseg: refit an accepted plane by least squares to its active points.
   bool refine_plane = true;
@@ -66,6 +67,17 @@ struct SparseParams {
   //   made part of a curved region leave the sampling (paper: all points on
   //   the circle); when it claimed none, all leave. Needed with many axes.
   bool release_unclaimed = true;
+  // recover_curved: after the transform, chains of patches left as planes
+  //   (adjacent under the §4.3 angle/area rules, at least
+  //   recover_min_patches) are fitted and kept when a cylinder or cone fits.
+  bool recover_curved = true;
+  //   A chain that holds several surfaces is grown from seeds of
+  //   recover_seed_patches adjacent patches, largest first.
+  uint32_t recover_min_patches = 3;
+  uint32_t recover_seed_patches = 10;
+  // A curved group needs at least this many distinct vertices to be fitted
+  // (two triangles, 4 vertices, always fit a cylinder).
+  uint32_t min_fit_vertices = 6;
   // merge_coplanar: adjacent plane patches on one plane (vertices within the
   //   tolerance) form one plane region.
   bool merge_coplanar = true;
@@ -90,6 +102,7 @@ struct SparseResult {
   size_t hough_planes = 0;         // §4.2 accepted Gauss-sphere planes
   size_t hough_capped = 0;         // of which accepted at the sample cap
   size_t hough_samples = 0;        // samples drawn in all
+  size_t recovered = 0;            // curved regions found by recover_curved
 };
 
 // scaled: the mesh in the §3 frame; dense: per-face flag from §3.

@@ -163,6 +163,8 @@ std::vector<uint32_t> neighbourhood(const Patches& P, uint32_t s, uint32_t rings
   return out;
 }
 
+}  // namespace
+
 // Least-squares plane n·p = rho through points (unit normals).
 bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho) {
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -182,7 +184,6 @@ bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho) {
   return norm2(n) > 0 && std::isfinite(rho);
 }
 
-}  // namespace
 
 std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, const PlaneSink& sink) {
   const uint32_t N = uint32_t(P.size());
@@ -298,20 +299,35 @@ std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, c
       // uniform triples get a reduced cap.
       if (!burst && prm.local_rings > 0) cap = std::min(cap, std::max(s, prm.seedless_samples));
       const uint32_t count = burst ? std::max<uint32_t>(prm.local_burst, 1) : 1;
-      for (uint32_t b = 0; b < count && s < cap; ++b) {
-        ++s;
-        const int32_t e = sampleFrom(burst ? local : act);
-        if (e < 0 || acc.entries()[e].k <= prm.accept_votes) continue;
-        const Acc& x = acc.entries()[e];
-        fresh = onPlane(normalized(x.n), x.rho, pts);
-        if (fresh >= min_pts) {
-          accepted = e;
+      // A burst whose leading accumulator point gained clearly more than a
+      // random triple would (3x the mean per distinct triple, and at least
+      // 5% of the burst) is repeated from the same neighbourhood, up to
+      // local_focus times: the surface there is a circle worth finishing.
+      const double triples = double(local.size()) * double(local.size() - 1) * double(local.size() - 2) / 6.0;
+      const double focus_votes = std::max(0.05 * count, 3.0 * count / std::max(1.0, triples));
+      for (uint32_t rep = 0; rep <= (burst ? prm.local_focus : 0) && accepted < 0 && s < cap; ++rep) {
+        std::unordered_map<uint32_t, uint32_t> gained;
+        uint32_t top = 0;
+        bool stop = false;
+        for (uint32_t b = 0; b < count && s < cap; ++b) {
+          ++s;
+          const int32_t e = sampleFrom(burst ? local : act);
+          if (e < 0) continue;
+          if (burst) top = std::max(top, ++gained[uint32_t(e)]);
+          if (acc.entries()[e].k <= prm.accept_votes) continue;
+          const Acc& x = acc.entries()[e];
+          fresh = onPlane(normalized(x.n), x.rho, pts);
+          if (fresh >= min_pts) {
+            accepted = e;
+            break;
+          }
+          // A handful of co-circular points voted over and over: discard.
+          acc.kill(uint32_t(e));
+          if (burst) dropSeed(seed), exhausted_list.push_back(seed);
+          stop = true;
           break;
         }
-        // A handful of co-circular points voted over and over: discard.
-        acc.kill(uint32_t(e));
-        if (burst) dropSeed(seed), exhausted_list.push_back(seed);
-        break;
+        if (stop || top < focus_votes) break;
       }
     }
     bool capped = false;

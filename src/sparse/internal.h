@@ -39,6 +39,10 @@ struct GaussPlane {
 // one is sought; returns the Gauss points to take out of the sampling, or
 // nullopt for all of plane.points (the paper).
 using PlaneSink = std::function<std::optional<std::vector<uint32_t>>(const GaussPlane& plane, uint32_t index)>;
+// Least-squares plane n·p = rho through unit normals; false when they do
+// not spread in two directions.
+bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho);
+
 std::vector<GaussPlane> houghPlanes(const Patches& patches, const SparseParams& p, const PlaneSink& sink = {});
 
 // §4.3 output: groups of patches that form one curved surface, in the

@@ -12,8 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
@@ -80,6 +78,9 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
   std::vector<Vec3> pts, nrm;
   regionPoints(c, faces, pts, nrm);
   const SparseParams& prm = c.prm;
+  Typed none;
+  // Too few vertices determine nothing (two triangles always fit a cylinder).
+  if (pts.size() < prm.min_fit_vertices) return none;
   const auto cyl = fitCylinder(pts, nrm, g.n);
   const auto cone = fitCone(pts, nrm, g.n);
   Typed t;
@@ -154,6 +155,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   // cadseg's check of a §4.3 group: 3-D fit, type, axis agreeing with the
   // circle's normal, patches on the surface.
   const GaussPlane* current = nullptr;
+  bool check_axis = true;  // off for recovered chains (their Gauss plane is only a hint)
   const double cos_grow = std::cos(prm.grow_angle_deg * M_PI / 180.0);
   std::vector<uint8_t> curved(P.size(), 0);
   std::vector<uint32_t> in_group(P.size(), 0);
@@ -186,7 +188,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
       if (g.patches.size() < 2) return false;
       Typed t = typeCurved(ctx, facesOf(g.patches), gp);
       if (t.type == SurfaceType::Freeform || t.type == SurfaceType::Plane) return false;
-      if (std::fabs(dot(t.fit.prim.axis, gp.n)) < cos_axis) return false;  // a piece of another circle
+      if (check_axis && std::fabs(dot(t.fit.prim.axis, gp.n)) < cos_axis) return false;  // a piece of another circle
       g.type = t.type;
       g.fit = t.fit.prim;
       if (!prm.verify_curved) return true;
@@ -202,7 +204,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
       }
       g.patches.swap(keep);
     }
-    return g.patches.size() >= 2;
+    return false;  // still shedding patches after four fits: no clean surface
   };
   const bool checked = prm.type_by_fit || prm.verify_curved;
   // §4.2 and §4.3 interleaved: each accepted circle is merged at once.
@@ -223,8 +225,75 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   };
   const std::vector<GaussPlane> planes = houghPlanes(P, prm, sink);
   res.hough_planes = planes.size();
+  if (prm.recover_curved && checked) {
+    // cadseg: curved surfaces the transform missed (noisy normals on an
+    // irregular tessellation scatter the triple planes beyond 1°): chains of
+    // patches left as planes, adjacent under the §4.3 angle and area rules,
+    // with their Gauss plane fitted by least squares, checked like a group.
+    const double cos_angle = std::cos(prm.alpha_angle_deg * M_PI / 180.0);
+    DSU dsu(P.size());
+    for (uint32_t a = 0; a < P.size(); ++a) {
+      if (curved[a]) continue;
+      for (uint32_t b : P.nbrs[a]) {
+        if (b <= a || curved[b]) continue;
+        const double ratio = std::max(P.area[a], P.area[b]) / std::max(std::min(P.area[a], P.area[b]), 1e-300);
+        if (dot(P.normal[a], P.normal[b]) > cos_angle && dot(P.normal[a], P.normal[b]) < prm.alpha_p &&
+            ratio < prm.alpha_area)
+          dsu.unite(a, b);
+      }
+    }
+    check_axis = false;
+    std::vector<uint32_t> rem(P.size(), 0), seen(P.size(), 0);
+    uint32_t rem_stamp = 0, seed_stamp = 0;
+    // A group from patches with their least-squares Gauss plane; registered
+    // when the check keeps it.
+    auto tryGroup = [&](const std::vector<uint32_t>& members) {
+      std::vector<Vec3> nrm;
+      for (uint32_t q : members) nrm.push_back(P.normal[q]);
+      GaussPlane fake;
+      if (!fitGaussPlane(nrm, fake.n, fake.rho)) return false;
+      fake.points = members;
+      current = &fake;
+      CurvedGroup g{members, uint32_t(planes.size()), SurfaceType::Cylinder, {}};
+      if (!check(g) || g.patches.size() < prm.recover_min_patches) return false;
+      for (uint32_t q : g.patches) curved[q] = 1;
+      ++res.recovered;
+      groups.push_back(std::move(g));
+      return true;
+    };
+    std::vector<std::vector<uint32_t>> comp(P.size());
+    for (uint32_t q = 0; q < P.size(); ++q)
+      if (!curved[q]) comp[dsu.find(q)].push_back(q);
+    for (uint32_t r = 0; r < P.size(); ++r) {
+      if (comp[r].size() < prm.recover_min_patches) continue;
+      std::erase_if(comp[r], [&](uint32_t q) { return curved[q] != 0; });
+      if (comp[r].size() < prm.recover_min_patches) continue;
+      if (tryGroup(comp[r])) continue;
+      // Several surfaces in one chain: grow from seeds of a few patches,
+      // largest patches first.
+      std::vector<uint32_t> order = comp[r];
+      std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return P.area[a] > P.area[b]; });
+      ++rem_stamp;
+      for (uint32_t q : comp[r]) rem[q] = rem_stamp;
+      for (uint32_t seed : order) {
+        if (curved[seed]) continue;
+        std::vector<uint32_t> set{seed};
+        ++seed_stamp;
+        seen[seed] = seed_stamp;
+        for (size_t i = 0; i < set.size() && set.size() < prm.recover_seed_patches; ++i)
+          for (uint32_t b : P.nbrs[set[i]]) {
+            if (rem[b] != rem_stamp || curved[b] || seen[b] == seed_stamp) continue;
+            seen[b] = seed_stamp;
+            set.push_back(b);
+            if (set.size() >= prm.recover_seed_patches) break;
+          }
+        if (set.size() < prm.recover_min_patches) continue;
+        std::sort(set.begin(), set.end());
+        tryGroup(set);
+      }
+    }
+  }
   for (const GaussPlane& g : planes) res.hough_capped += g.capped, res.hough_samples += g.samples;
-  if (getenv("DBGP")) for (const GaussPlane& g : planes) fprintf(stderr, "plane votes %u capped %d samples %u pts %zu rho %.4f\n", g.votes, int(g.capped), g.samples, g.points.size(), g.rho);
 
   struct Cand {
     SurfaceType type;
