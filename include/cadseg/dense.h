@@ -10,19 +10,40 @@
 namespace cadseg {
 
 struct CurvatureParams {
-  double beta_r = 1.5;       // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
+  double beta_r = 2.0;       // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
   int refine_depth = 3;      // times the 80 spherical triangles crossing the surface are refined
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 
 struct MeanShiftParams {
-  double beta_g = 0.3;       // β_g: h_g = β_g · l_m
-  double beta_c = 3.5;       // β_c: h_c = β_c / l_m
-  double tolerance = 1e-4;   // convergence: shift below tolerance · h (each part)
-  int max_iterations = 100;
-  double mode_merge = 0.5;   // modes closer than this fraction of the bandwidths coincide
-  int threads = 0;
+  double beta_g = 0.3;       // β_g: h_g = β_g · l_m (scaled units)
+  double beta_c = 3.5;       // β_c: h_c = β_c / l_m (curvature, 1 / scaled unit)
+  double tolerance = 1e-4;   // convergence: |Δ position| <= tolerance · h_g and |Δ c| <= tolerance · h_c
+  int max_iterations = 100;  // cap on iterations per trajectory
+  // Two modes coincide when |ΔP| <= mode_merge · h_g and |Δc| <= mode_merge · h_c;
+  // clusters are the transitive closure of that relation.
+  double mode_merge = 0.5;
+  // Cap on trajectories. Up to max_seeds points every point is a seed (the
+  // paper's algorithm exactly). Above it, points are binned in cells of
+  // seed_cell · (h_g, h_g, h_g, h_c) (the cell doubled until at most
+  // max_seeds cells are occupied), each cell's mean is one seed and its
+  // points take that seed's mode. The window sums always use every point.
+  size_t max_seeds = 4096;
+  double seed_cell = 0.05;
+  int threads = 0;           // 0 = all cores; results identical for any count
 };
+
+// Flat-kernel mean shift of paper §5.2 on x_i = (P_i, c_i) with bandwidths
+// h_g (space) and h_c (curvature). cluster: per point, 0-based, numbered by
+// first point. Throws cadseg::Error on mismatched sizes or bad bandwidths.
+struct MeanShiftResult {
+  std::vector<int32_t> cluster;
+  size_t num_clusters = 0;
+  size_t seeds = 0;           // trajectories run
+  int iterations = 0;         // largest number of iterations of a trajectory
+};
+MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
+                          const MeanShiftParams& params = {});
 
 // Mean curvature at the barycentre of each face in `faces` (scaled mesh).
 // Convex is positive. Returns one value per entry of faces.

@@ -1,0 +1,135 @@
+// Paper §5.1 support: triangle AABB tree for local curvature queries.
+#include "dense/bvh.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cadseg::dense {
+
+namespace {
+// Rounds outwards so a float box always contains the double geometry.
+float down(double v) { return std::nextafter(static_cast<float>(v), -INFINITY); }
+float up(double v) { return std::nextafter(static_cast<float>(v), INFINITY); }
+}  // namespace
+
+TriangleBvh::TriangleBvh(const Mesh& mesh, int leaf_size) {
+  const size_t n = mesh.numFaces();
+  box_.resize(6 * n);
+  std::vector<float> cen(3 * n);
+  for (size_t f = 0; f < n; ++f) {
+    const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
+    for (int k = 0; k < 3; ++k) {
+      const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
+      box_[6 * f + k] = down(lo);
+      box_[6 * f + 3 + k] = up(hi);
+      cen[3 * f + k] = static_cast<float>(0.5 * (lo + hi));
+    }
+  }
+  tri_.resize(n);
+  for (size_t i = 0; i < n; ++i) tri_[i] = static_cast<uint32_t>(i);
+  if (n == 0) return;
+  nodes_.reserve(2 * n / std::max(1, leaf_size) + 2);
+  build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen);
+}
+
+uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen) {
+  const uint32_t id = static_cast<uint32_t>(nodes_.size());
+  nodes_.push_back({});
+  Node nd;
+  float clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (int k = 0; k < 3; ++k) { nd.lo[k] = INFINITY; nd.hi[k] = -INFINITY; }
+  for (uint32_t i = begin; i < end; ++i) {
+    const uint32_t f = tri_[i];
+    for (int k = 0; k < 3; ++k) {
+      nd.lo[k] = std::min(nd.lo[k], box_[6 * f + k]);
+      nd.hi[k] = std::max(nd.hi[k], box_[6 * f + 3 + k]);
+      clo[k] = std::min(clo[k], cen[3 * f + k]);
+      chi[k] = std::max(chi[k], cen[3 * f + k]);
+    }
+  }
+  const uint32_t cnt = end - begin;
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
+  if (cnt <= static_cast<uint32_t>(leaf_size) || !(chi[axis] > clo[axis])) {
+    nd.first = begin;
+    nd.count = cnt;
+    nodes_[id] = nd;
+    return id;
+  }
+  const uint32_t mid = begin + cnt / 2;
+  std::nth_element(tri_.begin() + begin, tri_.begin() + mid, tri_.begin() + end, [&](uint32_t x, uint32_t y) {
+    const float cx = cen[3 * x + axis], cy = cen[3 * y + axis];
+    return cx < cy || (cx == cy && x < y);
+  });
+  build(begin, mid, leaf_size, cen);  // lands at id + 1
+  nd.first = build(mid, end, leaf_size, cen);
+  nd.count = 0;
+  nodes_[id] = nd;
+  return id;
+}
+
+void TriangleBvh::query(const Vec3& lo, const Vec3& hi, std::vector<uint32_t>& out) const {
+  if (nodes_.empty()) return;
+  const float ql[3] = {down(lo.x), down(lo.y), down(lo.z)};
+  const float qh[3] = {up(hi.x), up(hi.y), up(hi.z)};
+  uint32_t stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const Node& nd = nodes_[stack[--sp]];
+    if (nd.lo[0] > qh[0] || nd.hi[0] < ql[0] || nd.lo[1] > qh[1] || nd.hi[1] < ql[1] || nd.lo[2] > qh[2] ||
+        nd.hi[2] < ql[2])
+      continue;
+    if (nd.count > 0) {
+      for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
+        const uint32_t f = tri_[i];
+        const float* b = &box_[6 * f];
+        if (b[0] > qh[0] || b[3] < ql[0] || b[1] > qh[1] || b[4] < ql[1] || b[2] > qh[2] || b[5] < ql[2]) continue;
+        out.push_back(f);
+      }
+      continue;
+    }
+    const uint32_t self = static_cast<uint32_t>(&nd - nodes_.data());
+    // Depth is about log2(F / leaf) < 64 for any mesh we accept; two slots per level.
+    stack[sp++] = nd.first;
+    stack[sp++] = self + 1;
+  }
+}
+
+namespace {
+inline bool boxMeetsBall(const float* lo, const float* hi, const double* c, double r2) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::max({static_cast<double>(lo[k]) - c[k], c[k] - static_cast<double>(hi[k]), 0.0});
+    d2 += e * e;
+  }
+  return d2 <= r2;
+}
+}  // namespace
+
+void TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out) const {
+  if (nodes_.empty()) return;
+  const double c[3] = {centre.x, centre.y, centre.z};
+  // Widened a little: float boxes are rounded outwards already.
+  const double r2 = radius * radius * (1 + 1e-9);
+  uint32_t stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const uint32_t id = stack[--sp];
+    const Node& nd = nodes_[id];
+    if (!boxMeetsBall(nd.lo, nd.hi, c, r2)) continue;
+    if (nd.count > 0) {
+      for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
+        const uint32_t f = tri_[i];
+        if (boxMeetsBall(&box_[6 * f], &box_[6 * f + 3], c, r2)) out.push_back(f);
+      }
+      continue;
+    }
+    stack[sp++] = nd.first;
+    stack[sp++] = id + 1;
+  }
+}
+
+}  // namespace cadseg::dense

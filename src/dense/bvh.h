@@ -1,0 +1,36 @@
+// Paper §5.1 support: an axis-aligned bounding-box tree over the mesh
+// triangles, built once, so that the curvature of a face only looks at the
+// few triangles near its small sphere (a local query, not a whole-mesh one).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cadseg/mesh.h"
+
+namespace cadseg::dense {
+
+class TriangleBvh {
+ public:
+  // Builds over every triangle of mesh (degenerate ones included; callers
+  // skip them). Deterministic: median splits on the longest centroid axis.
+  explicit TriangleBvh(const Mesh& mesh, int leaf_size = 4);
+
+  // Appends to out the triangles whose box meets the axis-aligned box
+  // [lo, hi] (no duplicates, in tree order — deterministic).
+  void query(const Vec3& lo, const Vec3& hi, std::vector<uint32_t>& out) const;
+  // Appends the triangles whose box meets the ball (centre, radius).
+  void queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out) const;
+
+ private:
+  uint32_t build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen);
+  struct Node {
+    float lo[3], hi[3];
+    uint32_t first;  // leaf: first index into tri_; inner: right child (left = this + 1)
+    uint32_t count;  // leaf: number of triangles; inner: 0
+  };
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> tri_;
+  std::vector<float> box_;  // per triangle lo[3], hi[3] (float, widened outwards)
+};
+
+}  // namespace cadseg::dense

@@ -1,0 +1,191 @@
+// Paper §5.1: integral-invariant mean curvature at face barycentres,
+// H(P) = (2πr² − A_in(r, P)) / (πr³), r = β_r · l_r.
+//
+// How A_in is computed (documented choice; the paper subdivides the sphere
+// into 80 spherical triangles and refines the crossing ones three times,
+// which leaves 10–20 % error on some faces). We integrate A_in exactly for
+// the mesh instead. Let D = solid ∩ ball(P, r). The flux of the field
+// (x − P)/|x − P|³ through ∂D (outward) is 2π when P lies inside a flat
+// face (the principal value at a smooth boundary point). ∂D consists of the
+// part of the sphere inside the solid, whose flux is A_in / r², and of the
+// mesh clipped to the ball, whose flux is its signed solid angle Ω seen
+// from P (sign by the triangles' outward orientation). Hence
+//     A_in = r² (2π − Ω)   and   H = Ω / (π r).
+// Ω is a sum over the triangles near P, each clipped to the ball: the
+// clipped region (triangle ∩ disk, convex) is a polygon whose chords are
+// integrated with the Van Oosterom–Strackee formula, plus, for each circle
+// arc, the exact solid angle of the circular segment between chord and arc.
+// This equals the paper's sphere subdivision refined infinitely often, has
+// no discretisation error of its own, and needs no global inside test: only
+// the triangles within r of P matter, found with a BVH built once. It is
+// exact for watertight, consistently outward meshes; for slightly open
+// meshes a hole near P simply contributes nothing (the sphere part behind
+// it counts as half inside/half outside, like a plane), and holes farther
+// than r do not matter at all. Sign: convex is positive.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cadseg/dense.h"
+#include "cadseg/error.h"
+#include "dense/bvh.h"
+
+namespace cadseg {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+enum class Kind : uint8_t { Vertex, Entry, Exit };
+
+}  // namespace
+
+namespace dense {
+
+// Signed solid angle of triangle (a, b, c) seen from the origin (Van
+// Oosterom–Strackee), positive when a·(b×c) > 0, i.e. when the triangle's
+// a→b→c normal points away from the origin; la, lb, lc its corners' lengths.
+
+// Solid angle of (a, b, c) with the lengths given.
+inline double solidAngleL(const Vec3& a, const Vec3& b, const Vec3& c, double la, double lb, double lc) {
+  const double num = dot(a, cross(b, c));
+  const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+  if (num == 0 && den <= 0) return 0;
+  return 2.0 * std::atan2(num, den);
+}
+
+// Flux of x/|x|³ through triangle (A, B, C) ∩ ball(0, r); A, B, C relative
+// to the ball's centre, n the triangle's unit normal (A→B→C counter-
+// clockwise about n).
+double clippedSolidAngle(const Vec3& A, const Vec3& B, const Vec3& C, const Vec3& n, double r) {
+  const double d = dot(n, A);  // signed distance of the plane from the centre
+  const double ad = std::abs(d);
+  if (ad >= r || ad <= 1e-12 * r) return 0;  // plane misses the ball / passes through P (flux 0)
+  const double r2 = r * r;
+  const Vec3 V[3] = {A, B, C};
+  const double L2[3] = {norm2(A), norm2(B), norm2(C)};
+  const bool in[3] = {L2[0] < r2, L2[1] < r2, L2[2] < r2};
+  if (in[0] && in[1] && in[2])
+    return solidAngleL(A, B, C, std::sqrt(L2[0]), std::sqrt(L2[1]), std::sqrt(L2[2]));
+
+  Vec3 pts[9];
+  double len[9];
+  Kind kind[9];
+  int m = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3;
+    const Vec3& V0 = V[k];
+    if (in[k]) { pts[m] = V0; len[m] = std::sqrt(L2[k]); kind[m++] = Kind::Vertex; }
+    if (in[k] && in[k1]) continue;
+    const Vec3 D = V[k1] - V0;
+    const double qa = norm2(D), qb = dot(V0, D), qc = L2[k] - r2;
+    const double disc = qb * qb - qa * qc;
+    if (!(qa > 0) || !(disc > 0)) continue;
+    const double s = std::sqrt(disc);
+    const double t1 = (-qb - s) / qa, t2 = (-qb + s) / qa;
+    if (in[k]) {
+      pts[m] = V0 + D * std::clamp(t2, 0.0, 1.0); len[m] = r; kind[m++] = Kind::Exit;
+    } else if (in[k1]) {
+      pts[m] = V0 + D * std::clamp(t1, 0.0, 1.0); len[m] = r; kind[m++] = Kind::Entry;
+    } else if (t1 > 0 && t2 < 1) {
+      pts[m] = V0 + D * t1; len[m] = r; kind[m++] = Kind::Entry;
+      pts[m] = V0 + D * t2; len[m] = r; kind[m++] = Kind::Exit;
+    }
+  }
+  const Vec3 Cc = n * d;  // centre of the circle plane ∩ sphere
+  const double sgn = d > 0 ? 1.0 : -1.0;
+  const double cap = 1.0 - ad / r;  // solid angle per radian of a sector of that circle
+  if (m == 0) {
+    // No crossing: the disk lies wholly inside the triangle or misses it.
+    const bool inside = dot(cross(B - A, Cc - A), n) >= 0 && dot(cross(C - B, Cc - B), n) >= 0 &&
+                        dot(cross(A - C, Cc - C), n) >= 0;
+    return inside ? sgn * 2.0 * kPi * cap : 0.0;
+  }
+  double flux = 0;
+  for (int i = 1; i + 1 < m; ++i) flux += solidAngleL(pts[0], pts[i], pts[i + 1], len[0], len[i], len[i + 1]);
+  const double eps2 = 1e-24 * r2;
+  for (int i = 0; i < m; ++i) {
+    const int j = (i + 1) % m;
+    if (kind[i] != Kind::Exit || kind[j] != Kind::Entry) continue;
+    const Vec3 u = pts[i] - Cc, v = pts[j] - Cc;
+    if (norm2(u - v) <= eps2) continue;  // touches at one point (a vertex on the sphere)
+    double phi = std::atan2(dot(n, cross(u, v)), dot(u, v));
+    if (phi < 0) phi += 2.0 * kPi;
+    // Circular segment = sector (Cc, arc) minus triangle (Cc, exit, entry).
+    flux += sgn * phi * cap - solidAngleL(Cc, pts[i], pts[j], ad, r, r);
+  }
+  return flux;
+}
+
+}  // namespace dense
+
+std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
+                                  const std::vector<int32_t>& group, const CurvatureParams& params) {
+  (void)adj;
+  const size_t F = scaled.numFaces();
+  if (group.size() != F) throw Error("meanCurvature: group must have one entry per face of the mesh");
+  if (!(params.beta_r > 0) || !std::isfinite(params.beta_r))
+    throw Error("meanCurvature: beta_r must be a positive finite number (paper: 1.0 to 2.0)");
+  for (uint32_t f : faces)
+    if (f >= F) throw Error("meanCurvature: face id out of range");
+
+  // l_r per group: mean side length over the group's faces (each side of
+  // each face once; interior edges thus count twice, like boundary-free sums).
+  int32_t ng = 0;
+  for (int32_t g : group) ng = std::max(ng, g + 1);
+  std::vector<double> len_sum(ng, 0.0);
+  std::vector<size_t> len_cnt(ng, 0);
+  for (size_t f = 0; f < F; ++f) {
+    const int32_t g = group[f];
+    if (g < 0) continue;
+    for (int c = 0; c < 3; ++c) len_sum[g] += norm(scaled.corner(f, (c + 1) % 3) - scaled.corner(f, c));
+    len_cnt[g] += 3;
+  }
+  // Faces outside every group use the mean side length of the faces asked for.
+  double all_sum = 0;
+  size_t all_cnt = 0;
+  for (uint32_t f : faces)
+    for (int c = 0; c < 3; ++c, ++all_cnt) all_sum += norm(scaled.corner(f, (c + 1) % 3) - scaled.corner(f, c));
+  const double l_default = all_cnt ? all_sum / all_cnt : 0.0;
+
+  std::vector<double> H(faces.size(), 0.0);
+  if (faces.empty()) return H;
+  const dense::TriangleBvh bvh(scaled);
+  std::vector<Vec3> normal = faceNormals(scaled);
+
+  auto work = [&](const tbb::blocked_range<size_t>& range) {
+    std::vector<uint32_t> local;
+    local.reserve(256);
+    for (size_t i = range.begin(); i < range.end(); ++i) {
+      const uint32_t f = faces[i];
+      const int32_t g = group[f];
+      const double lr = (g >= 0 && len_cnt[g]) ? len_sum[g] / len_cnt[g] : l_default;
+      const double r = params.beta_r * lr;
+      if (!(r > 0)) continue;
+      const Vec3 P = faceCentroid(scaled, f);
+      local.clear();
+      bvh.queryBall(P, r, local);
+      double omega = 0;
+      for (uint32_t t : local) {
+        // P lies in its own face's plane (flux 0); zero-area faces have no normal.
+        if (t == f || normal[t] == Vec3{}) continue;
+        omega += dense::clippedSolidAngle(scaled.corner(t, 0) - P, scaled.corner(t, 1) - P,
+                                          scaled.corner(t, 2) - P, normal[t], r);
+      }
+      const double h = omega / (kPi * r);
+      H[i] = std::isfinite(h) ? h : 0.0;
+    }
+  };
+  // Each face's value depends on nothing but the mesh: identical for any
+  // thread count and any partition.
+  const int threads = params.threads > 0 ? params.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, faces.size(), 256), work); });
+  return H;
+}
+
+}  // namespace cadseg

@@ -1,0 +1,156 @@
+// Paper §5.2: mean shift on the mean-curvature field x = (P, c) in R^4 with
+// the flat kernel g (1 inside both windows |P − P_i| <= h_g and
+// |c − c_i| <= h_c, 0 outside), y ← mean of the points in the window until
+// the shift is below tolerance. Points whose modes coincide (within
+// mode_merge · bandwidth, transitively) form one cluster.
+//
+// Cost: h_g = 0.3 l_m windows hold a large part of a strip, so a naive sum is
+// O(n) per step. The window sum comes from a k-d tree with per-node sums
+// (WindowSumTree): exact for the paper's kernel. The number of trajectories
+// is capped (MeanShiftParams::max_seeds, binning documented there); below
+// the cap every point runs its own trajectory as in the paper.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "cadseg/dense.h"
+#include "cadseg/error.h"
+#include "dense/kdtree.h"
+
+namespace cadseg {
+
+namespace {
+
+struct UnionFind {
+  std::vector<uint32_t> p;
+  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a); b = find(b);
+    if (a == b) return;
+    if (a < b) p[b] = a; else p[a] = b;  // smaller root: deterministic
+  }
+};
+
+}  // namespace
+
+MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
+                          const MeanShiftParams& params) {
+  if (P.size() != c.size()) throw Error("meanShift: positions and curvatures differ in length");
+  if (!(h_g > 0) || !(h_c > 0) || !std::isfinite(h_g) || !std::isfinite(h_c))
+    throw Error("meanShift: bandwidths h_g and h_c must be positive and finite (check beta_g, beta_c)");
+  if (!(params.tolerance > 0) || params.max_iterations < 1 || !(params.mode_merge >= 0))
+    throw Error("meanShift: tolerance must be > 0, max_iterations >= 1, mode_merge >= 0");
+  const size_t n = P.size();
+  MeanShiftResult res;
+  res.cluster.assign(n, -1);
+  if (n == 0) return res;
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(c[i]) || !std::isfinite(P[i].x) || !std::isfinite(P[i].y) || !std::isfinite(P[i].z))
+      throw Error("meanShift: non-finite input point");
+
+  // Seeds: every point, or (above the cap) the means of occupied bins.
+  std::vector<std::array<double, 4>> seeds;
+  std::vector<uint32_t> seed_of(n);
+  if (n <= std::max<size_t>(1, params.max_seeds)) {
+    seeds.resize(n);
+    for (size_t i = 0; i < n; ++i) { seeds[i] = {P[i].x, P[i].y, P[i].z, c[i]}; seed_of[i] = static_cast<uint32_t>(i); }
+  } else {
+    double cell = std::max(params.seed_cell, 1e-6);
+    for (;;) {
+      std::map<std::array<int64_t, 4>, uint32_t> bins;
+      std::vector<std::array<double, 5>> acc;
+      bool too_many = false;
+      for (size_t i = 0; i < n && !too_many; ++i) {
+        const std::array<int64_t, 4> key = {
+            static_cast<int64_t>(std::floor(P[i].x / (cell * h_g))), static_cast<int64_t>(std::floor(P[i].y / (cell * h_g))),
+            static_cast<int64_t>(std::floor(P[i].z / (cell * h_g))), static_cast<int64_t>(std::floor(c[i] / (cell * h_c)))};
+        auto [it, fresh] = bins.try_emplace(key, static_cast<uint32_t>(acc.size()));
+        if (fresh) {
+          acc.push_back({0, 0, 0, 0, 0});
+          if (acc.size() > params.max_seeds) too_many = true;
+        }
+        auto& a = acc[it->second];
+        a[0] += P[i].x; a[1] += P[i].y; a[2] += P[i].z; a[3] += c[i]; a[4] += 1;
+        seed_of[i] = it->second;
+      }
+      if (too_many) { cell *= 2; continue; }
+      seeds.resize(acc.size());
+      for (size_t s = 0; s < acc.size(); ++s)
+        seeds[s] = {acc[s][0] / acc[s][4], acc[s][1] / acc[s][4], acc[s][2] / acc[s][4], acc[s][3] / acc[s][4]};
+      break;
+    }
+  }
+  res.seeds = seeds.size();
+
+  const dense::WindowSumTree tree(P, c);
+  std::vector<std::array<double, 4>> modes(seeds.size());
+  std::vector<int> iters(seeds.size(), 0);
+  const double tg = params.tolerance * h_g, tc = params.tolerance * h_c;
+  auto work = [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t s = range.begin(); s < range.end(); ++s) {
+      Vec3 y{seeds[s][0], seeds[s][1], seeds[s][2]};
+      double yc = seeds[s][3];
+      int it = 0;
+      while (it < params.max_iterations) {
+        const auto w = tree.window(y, yc, h_g, h_c);
+        ++it;
+        if (!(w.count > 0)) break;  // empty window: stay (cannot happen for a point seed)
+        const Vec3 ny = w.p / w.count;
+        const double nc = w.c / w.count;
+        const bool done = norm(ny - y) <= tg && std::abs(nc - yc) <= tc;
+        y = ny;
+        yc = nc;
+        if (done) break;
+      }
+      modes[s] = {y.x, y.y, y.z, yc};
+      iters[s] = it;
+    }
+  };
+  const int threads = params.threads > 0 ? params.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, seeds.size(), 64), work); });
+  res.iterations = *std::max_element(iters.begin(), iters.end());
+
+  // Group coinciding modes: scaled so both tolerances become mode_merge.
+  std::vector<std::array<double, 4>> scaled(modes.size());
+  for (size_t s = 0; s < modes.size(); ++s)
+    scaled[s] = {modes[s][0] / h_g, modes[s][1] / h_g, modes[s][2] / h_g, modes[s][3] / h_c};
+  UnionFind uf(modes.size());
+  {
+    const dense::PointIndex<4> index(scaled);
+    std::vector<uint32_t> hits;
+    const double m = params.mode_merge;
+    for (size_t s = 0; s < modes.size(); ++s) {
+      index.radius(scaled[s], m * std::sqrt(2.0), hits);
+      for (uint32_t t : hits) {
+        if (t == s) continue;
+        const double dg = std::sqrt((scaled[s][0] - scaled[t][0]) * (scaled[s][0] - scaled[t][0]) +
+                                    (scaled[s][1] - scaled[t][1]) * (scaled[s][1] - scaled[t][1]) +
+                                    (scaled[s][2] - scaled[t][2]) * (scaled[s][2] - scaled[t][2]));
+        if (dg <= m && std::abs(scaled[s][3] - scaled[t][3]) <= m) uf.unite(static_cast<uint32_t>(s), t);
+      }
+    }
+  }
+  // Number clusters by first point.
+  std::vector<int32_t> label_of_root(modes.size(), -1);
+  int32_t next = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t root = uf.find(seed_of[i]);
+    if (label_of_root[root] < 0) label_of_root[root] = next++;
+    res.cluster[i] = label_of_root[root];
+  }
+  res.num_clusters = static_cast<size_t>(next);
+  return res;
+}
+
+}  // namespace cadseg

@@ -1,0 +1,152 @@
+// Paper §5.1: integral-invariant mean curvature against exact values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+
+#include "cadseg/dense.h"
+#include "cadseg/error.h"
+#include "dense/dense_fixtures.h"
+
+using namespace cadseg;
+using namespace cadseg::testing_dense;
+
+namespace {
+
+struct Err { double mean_rel = 0, max_rel = 0; size_t n = 0; };
+
+// Relative errors of H over faces selected by `pick` (face -> expected H or NaN to skip).
+Err curvatureError(const Mesh& m, const std::function<double(const Vec3&)>& expected, CurvatureParams cp = {}) {
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  std::vector<int32_t> group(m.numFaces(), 0);
+  const Adjacency adj;
+  const auto H = meanCurvature(m, adj, faces, group, cp);
+  Err e;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const double want = expected(faceCentroid(m, faces[i]));
+    if (std::isnan(want)) continue;
+    const double rel = std::abs(H[i] - want) / std::abs(want);
+    e.mean_rel += rel;
+    e.max_rel = std::max(e.max_rel, rel);
+    ++e.n;
+  }
+  if (e.n) e.mean_rel /= e.n;
+  return e;
+}
+
+void report(const char* what, const Err& e) {
+  std::printf("[curvature] %-28s faces %6zu  mean |dH|/H %.4f  max %.4f\n", what, e.n, e.mean_rel, e.max_rel);
+}
+
+}  // namespace
+
+TEST(DenseCurvature, SphereIsOneOverR) {
+  const double R = 2.0;
+  const Mesh m = icosphere(R, 11);  // edge ≈ 0.1 R
+  const Err e = curvatureError(m, [&](const Vec3&) { return 1.0 / R; });
+  report("sphere", e);
+  EXPECT_EQ(e.n, m.numFaces());
+  EXPECT_LE(e.mean_rel, 0.05);
+  EXPECT_LE(e.max_rel, 0.15);
+}
+
+TEST(DenseCurvature, CylinderIsOneOverTwoR) {
+  const double R = 1.0, h = 4.0;
+  const Mesh m = closedCylinder(R, h, 63, 40);  // edge ≈ 0.1 R
+  const double r = 1.5 * 0.1;                   // keep away from the rims by more than the sphere
+  const Err e = curvatureError(m, [&](const Vec3& p) {
+    const double rho = std::hypot(p.x, p.y);
+    if (rho < 0.9 * R || p.z < 2 * r + 0.2 || p.z > h - 2 * r - 0.2) return double(NAN);
+    return 1.0 / (2 * R);
+  });
+  report("cylinder", e);
+  EXPECT_GT(e.n, 3000u);
+  EXPECT_LE(e.mean_rel, 0.05);
+  EXPECT_LE(e.max_rel, 0.15);
+}
+
+TEST(DenseCurvature, TorusOuterAndInnerEquator) {
+  const double R = 3.0, a = 1.0;
+  const Mesh m = torus(R, a, 250, 63);  // edge ≈ 0.1 a
+  auto onRing = [&](const Vec3& p, double rho_want) {
+    return std::abs(std::hypot(p.x, p.y) - rho_want) < 0.15 * a && std::abs(p.z) < 0.15 * a;
+  };
+  const Err outer = curvatureError(m, [&](const Vec3& p) {
+    return onRing(p, R + a) ? 0.5 * (1 / a + 1 / (R + a)) : double(NAN);
+  });
+  const Err inner = curvatureError(m, [&](const Vec3& p) {
+    return onRing(p, R - a) ? 0.5 * (1 / a - 1 / (R - a)) : double(NAN);
+  });
+  report("torus outer equator", outer);
+  report("torus inner equator", inner);
+  EXPECT_GT(outer.n, 400u);
+  EXPECT_GT(inner.n, 400u);
+  EXPECT_LE(outer.mean_rel, 0.05);
+  EXPECT_LE(outer.max_rel, 0.15);
+  EXPECT_LE(inner.mean_rel, 0.05);
+  EXPECT_LE(inner.max_rel, 0.15);
+}
+
+TEST(DenseCurvature, PlaneIsZero) {
+  const Mesh m = gridBox(1.0, 20);
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  const CurvatureParams cp;
+  const auto H = meanCurvature(m, Adjacency{}, faces, group, cp);
+  const double r = cp.beta_r * 0.05 * (2 + std::sqrt(2.0)) / 3;  // mean side of the grid triangles
+  size_t n = 0;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const Vec3 p = faceCentroid(m, faces[i]);
+    int near_edge = 0;
+    for (int k = 0; k < 3; ++k) near_edge += (p[k] < 1.5 * r || p[k] > 1 - 1.5 * r) ? 1 : 0;
+    if (near_edge > 1) continue;  // within r of a box edge (the face's own coordinate always counts once)
+    EXPECT_LE(std::abs(H[i]) * r, 0.01);
+    ++n;
+  }
+  EXPECT_GT(n, 1000u);
+}
+
+TEST(DenseCurvature, ConcaveHoleFlipsSign) {
+  const double R = 1.0, h = 4.0;
+  const Mesh m = flipped(closedCylinder(R, h, 63, 40));  // inside out: a cylindrical hole
+  const Err e = curvatureError(m, [&](const Vec3& p) {
+    const double rho = std::hypot(p.x, p.y);
+    if (rho < 0.9 * R || p.z < 0.6 || p.z > h - 0.6) return double(NAN);
+    return -1.0 / (2 * R);
+  });
+  report("cylindrical hole (concave)", e);
+  EXPECT_GT(e.n, 3000u);
+  EXPECT_LE(e.mean_rel, 0.05);
+  const Mesh s = flipped(icosphere(1.0, 11));
+  const Err es = curvatureError(s, [&](const Vec3&) { return -1.0; });
+  report("spherical cavity (concave)", es);
+  EXPECT_LE(es.mean_rel, 0.05);
+}
+
+TEST(DenseCurvature, ThreadCountInvariant) {
+  const Mesh m = torus(3.0, 1.0, 120, 40);
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = meanCurvature(m, Adjacency{}, faces, group, one);
+  const auto b = meanCurvature(m, Adjacency{}, faces, group, two);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+}
+
+TEST(DenseCurvature, RejectsBadInput) {
+  const Mesh m = icosphere(1.0, 2);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams cp;
+  cp.beta_r = -1;
+  EXPECT_THROW(meanCurvature(m, Adjacency{}, {0}, group, cp), Error);
+  EXPECT_THROW(meanCurvature(m, Adjacency{}, {static_cast<uint32_t>(m.numFaces())}, group, {}), Error);
+  EXPECT_THROW(meanCurvature(m, Adjacency{}, {0}, {}, {}), Error);
+}
