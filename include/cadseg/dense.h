@@ -30,6 +30,17 @@ struct MeanShiftParams {
   // points take that seed's mode. The window sums always use every point.
   size_t max_seeds = 4096;
   double seed_cell = 0.05;
+  // Beyond the paper (segmentDense only): after the connectivity split,
+  // touching regions of one group whose area-weighted mean curvatures differ
+  // by at most merge_curvature · h_c are merged, closest first. 0 = the
+  // paper's output unchanged. See src/dense/merge.cpp.
+  double merge_curvature = 0.5;
+  // Beyond the paper (segmentDense only): dense faces whose normals differ by
+  // more than this (degrees) across their shared edge are not connected — a
+  // blend is smooth (G1), so a crease inside a dense group is a boundary
+  // between surfaces. Must stay above the exporters' angular deflection
+  // (OCCT default 0.5 rad ≈ 29°). 180 = the paper's plain connectivity.
+  double crease_angle_deg = 40.0;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 

@@ -2,9 +2,12 @@
 // mean curvature (§5.1), mean shift on (P, H) (§5.2), then each mode's
 // faces split by mesh connectivity.
 #include <chrono>
+#include <cmath>
+#include <numbers>
 
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
+#include "dense/merge.h"
 
 namespace cadseg {
 
@@ -23,7 +26,36 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
     if (dense[f]) faces.push_back(static_cast<uint32_t>(f));
   }
   if (faces.empty()) return res;
-  res.groups = labelComponents(scaled, adj, key, group);
+  if (mparams.crease_angle_deg >= 180.0) {
+    res.groups = labelComponents(scaled, adj, key, group);
+  } else {
+    // Connected components across edges whose dihedral deviation is below
+    // the crease angle (numbered by first face, like labelComponents).
+    const std::vector<Vec3> normal = faceNormals(scaled);
+    const double cos_max = std::cos(mparams.crease_angle_deg * std::numbers::pi / 180.0);
+    group.assign(F, -1);
+    int32_t next = 0;
+    std::vector<uint32_t> stack;
+    for (uint32_t f : faces) {
+      if (group[f] >= 0) continue;
+      group[f] = next;
+      stack.push_back(f);
+      while (!stack.empty()) {
+        const uint32_t g = stack.back();
+        stack.pop_back();
+        adj.forEachNeighbour(g, [&](uint32_t h, uint32_t, uint32_t) {
+          if (!dense[h] || group[h] >= 0) return;
+          // Zero-area faces (zero normal) connect to everything.
+          const bool degenerate = normal[g] == Vec3{} || normal[h] == Vec3{};
+          if (!degenerate && dot(normal[g], normal[h]) < cos_max) return;
+          group[h] = next;
+          stack.push_back(h);
+        });
+      }
+      ++next;
+    }
+    res.groups = static_cast<size_t>(next);
+  }
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -36,7 +68,9 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
   for (uint32_t f : faces) members[group[f]].push_back(f);
   std::vector<int32_t> cluster_key(F, -1);
   int32_t offset = 0;
-  for (const auto& mem : members) {
+  std::vector<double> tol(res.groups, 0.0);
+  for (size_t gi = 0; gi < members.size(); ++gi) {
+    const auto& mem = members[gi];
     Bounds b;
     std::vector<Vec3> P(mem.size());
     std::vector<double> c(mem.size());
@@ -52,6 +86,7 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
       }
     }
     const double l_m = b.longestEdge();
+    tol[gi] = l_m > 0 ? mparams.merge_curvature * mparams.beta_c / l_m : 0.0;
     int32_t k = 1;
     if (l_m > 0 && mem.size() > 1) {
       const MeanShiftResult ms = meanShift(P, c, mparams.beta_g * l_m, mparams.beta_c / l_m, mparams);
@@ -63,6 +98,9 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
     offset += k;
   }
   res.num_regions = labelComponents(scaled, adj, cluster_key, res.region_of_face);
+  if (mparams.merge_curvature > 0 && res.num_regions > 1)
+    res.num_regions = dense::mergeSimilarRegions(scaled, adj, res.curvature, faceAreas(scaled), group, tol,
+                                                 res.region_of_face);
   const auto t2 = Clock::now();
   res.seconds_curvature = std::chrono::duration<double>(t1 - t0).count();
   res.seconds_meanshift = std::chrono::duration<double>(t2 - t1).count();
