@@ -1,0 +1,178 @@
+// Torus fit (src/typing). Initialisation: the normal lines of a surface of
+// revolution meet its axis, which is linear in the axis's Plücker
+// coordinates (d, m): n_i·m + (p_i × n_i)·d = 0 — the smallest eigenvector
+// of the 6×6 normal matrix gives the axis. In the meridian half-plane
+// (ρ = distance from the axis, z = height) the torus is a circle: a 2-D
+// algebraic circle fit gives the major radius, the height of the centre and
+// the minor radius. Then Levenberg–Marquardt on the geometric residuals
+// sqrt((ρ − R)² + z²) − r over centre, axis (two tangent angles), R and r.
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+
+#include "cadseg/error.h"
+#include "cadseg/fit.h"
+
+namespace cadseg {
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+struct TorusParams {
+  V3 c, d;  // centre, unit axis
+  double R, r;
+};
+
+double torusDistance(const TorusParams& t, const V3& p) {
+  const V3 q = p - t.c;
+  const double z = q.dot(t.d);
+  const double rho = (q - z * t.d).norm();
+  return std::hypot(rho - t.R, z) - t.r;
+}
+
+// Any unit vector perpendicular to d, and a second one completing the frame.
+void frame(const V3& d, V3& u, V3& v) {
+  u = (std::abs(d.x()) < 0.9 ? V3::UnitX() : V3::UnitY()).cross(d).normalized();
+  v = d.cross(u);
+}
+
+TorusParams perturb(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) {
+  V3 u, v;
+  frame(t.d, u, v);
+  TorusParams o = t;
+  o.c = t.c + x.head<3>();
+  o.d = (t.d + x(3) * u + x(4) * v).normalized();
+  o.R = t.R + x(5);
+  o.r = t.r + x(6);
+  return o;
+}
+
+}  // namespace
+
+std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals) {
+  const size_t n = pts.size();
+  if (!normals.empty() && normals.size() != n)
+    throw Error("fitTorus: normals must be empty or have one entry per point");
+  if (n < 7 || normals.empty()) return std::nullopt;
+  Vec3 mean{};
+  for (size_t i = 0; i < n; ++i) {
+    if (!finite(pts[i]) || !finite(normals[i])) return std::nullopt;
+    mean += pts[i];
+  }
+  mean = mean / static_cast<double>(n);
+  double scale = 0;
+  for (const Vec3& p : pts) scale = std::max(scale, norm(p - mean));
+  if (!(scale > 0)) return std::nullopt;
+  std::vector<V3> q(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 v = (pts[i] - mean) / scale;
+    q[i] = {v.x, v.y, v.z};
+  }
+
+  // Axis from the normal lines (Plücker).
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  size_t used = 0;
+  for (size_t i = 0; i < n; ++i) {
+    V3 nn(normals[i].x, normals[i].y, normals[i].z);
+    const double len = nn.norm();
+    if (!(len > 0)) continue;
+    nn /= len;
+    Eigen::Matrix<double, 6, 1> row;
+    row << q[i].cross(nn), nn;  // · (d, m) = (p × n)·d + n·m
+    M += row * row.transpose();
+    ++used;
+  }
+  if (used < 7) return std::nullopt;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(M);
+  if (es.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Matrix<double, 6, 1> sol = es.eigenvectors().col(0);
+  V3 d = sol.head<3>();
+  const V3 m = sol.tail<3>();
+  if (!(d.norm() > 1e-9)) return std::nullopt;
+  const V3 axis_point = d.cross(m) / d.squaredNorm();
+  d.normalize();
+
+  // Meridian circle fit: (ρ − R)² + (z − z0)² = r²  →  ρ² + z² = 2Rρ + 2 z0 z + k.
+  Eigen::MatrixXd A(n, 3);
+  Eigen::VectorXd b(n);
+  for (size_t i = 0; i < n; ++i) {
+    const V3 w = q[i] - axis_point;
+    const double z = w.dot(d), rho = (w - z * d).norm();
+    A.row(i) << 2 * rho, 2 * z, 1.0;
+    b(i) = rho * rho + z * z;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  qr.setThreshold(1e-10);
+  if (qr.rank() < 3) return std::nullopt;
+  const Eigen::Vector3d x = qr.solve(b);
+  const double r2 = x(2) + x(0) * x(0) + x(1) * x(1);
+  if (!(r2 > 0) || !x.allFinite()) return std::nullopt;
+  TorusParams t{axis_point + x(1) * d, d, x(0), std::sqrt(r2)};
+
+  auto cost = [&](const TorusParams& tt) {
+    double s = 0;
+    for (const auto& p : q) s += std::pow(torusDistance(tt, p), 2);
+    return s;
+  };
+  double f = cost(t);
+  double lambda = 1e-3;
+  const double h = 1e-7;
+  for (int it = 0; it < 100 && std::isfinite(f); ++it) {
+    // Forward-difference Jacobian of the residuals in the 7 local parameters.
+    Eigen::Matrix<double, 7, 7> JtJ = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> Jtr = Eigen::Matrix<double, 7, 1>::Zero();
+    std::array<TorusParams, 7> tp;
+    for (int k = 0; k < 7; ++k) {
+      Eigen::Matrix<double, 7, 1> e = Eigen::Matrix<double, 7, 1>::Zero();
+      e(k) = h;
+      tp[k] = perturb(t, e);
+    }
+    for (const auto& p : q) {
+      const double r0 = torusDistance(t, p);
+      Eigen::Matrix<double, 7, 1> J;
+      for (int k = 0; k < 7; ++k) J(k) = (torusDistance(tp[k], p) - r0) / h;
+      JtJ += J * J.transpose();
+      Jtr += J * r0;
+    }
+    Eigen::Matrix<double, 7, 7> Aug = JtJ;
+    Aug.diagonal() *= (1 + lambda);
+    Aug.diagonal().array() += 1e-15;
+    const Eigen::Matrix<double, 7, 1> step = -Aug.ldlt().solve(Jtr);
+    if (!step.allFinite()) break;
+    const TorusParams nt = perturb(t, step);
+    const double nf = cost(nt);
+    if (nf < f) {
+      const bool done = f - nf <= 1e-14 * (1 + f);
+      t = nt;
+      f = nf;
+      lambda = std::max(lambda * 0.3, 1e-12);
+      if (done || step.norm() < 1e-12) break;
+    } else {
+      lambda *= 10;
+      if (lambda > 1e12) break;
+    }
+  }
+  if (!(t.R > 0) || !(t.r > 0) || !t.c.allFinite() || !t.d.allFinite()) return std::nullopt;
+  FitResult res;
+  res.prim.type = SurfaceType::Torus;
+  res.prim.point = mean + Vec3{t.c.x(), t.c.y(), t.c.z()} * scale;
+  res.prim.axis = {t.d.x(), t.d.y(), t.d.z()};
+  res.prim.radius = t.R * scale;
+  res.prim.radius2 = t.r * scale;
+  if (!finite(res.prim.point) || !std::isfinite(res.prim.radius) || !std::isfinite(res.prim.radius2))
+    return std::nullopt;
+  double s = 0, mx = 0;
+  for (const auto& p : q) {
+    const double dd = std::abs(torusDistance(t, p)) * scale;
+    s += dd * dd;
+    mx = std::max(mx, dd);
+  }
+  res.rms = std::sqrt(s / n);
+  res.max_dev = mx;
+  return res;
+}
+
+}  // namespace cadseg

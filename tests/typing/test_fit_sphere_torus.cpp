@@ -1,0 +1,78 @@
+// Sphere and torus fits on analytic samples with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "cadseg/error.h"
+#include "cadseg/fit.h"
+
+using namespace cadseg;
+
+TEST(FitSphere, RecoversCapWithNoise) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 1e-3);
+  const Vec3 c{1, -2, 3};
+  const double R = 5;
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 400; ++i) {
+    // A cap of half-angle 40°.
+    const double th = 0.7 * u(rng), ph = 2 * std::numbers::pi * u(rng);
+    const Vec3 dir{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    pts.push_back(c + dir * (R + noise(rng)));
+  }
+  const auto f = fitSphere(pts);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->prim.type, SurfaceType::Sphere);
+  EXPECT_NEAR(f->prim.radius, R, 0.01);
+  EXPECT_NEAR(norm(f->prim.point - c), 0, 0.01);
+  EXPECT_LT(f->rms, 2e-3);
+  EXPECT_GE(f->max_dev, f->rms);
+}
+
+TEST(FitSphere, UndeterminedGivesNullopt) {
+  EXPECT_FALSE(fitSphere({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  std::vector<Vec3> plane;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) plane.push_back({double(i), double(j), 2.0});
+  EXPECT_FALSE(fitSphere(plane));
+  EXPECT_FALSE(fitSphere(std::vector<Vec3>(10, Vec3{1, 1, 1})));
+  EXPECT_FALSE(fitSphere({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, NAN}, {1, 1, 1}}));
+}
+
+TEST(FitTorus, RecoversFilletLikePatch) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 1e-4);
+  const double R = 15, r = 3;
+  const Vec3 c{10, 20, -5};
+  const Vec3 axis = normalized(Vec3{0.2, 0.1, 1});
+  const Vec3 e1 = normalized(cross(axis, {1, 0, 0})), e2 = cross(axis, e1);
+  std::vector<Vec3> pts, nrm;
+  for (int i = 0; i < 600; ++i) {
+    // A quarter of the tube all the way round: a boss's filleted top edge.
+    const double uu = 2 * std::numbers::pi * u(rng), vv = 0.5 * std::numbers::pi * u(rng);
+    const Vec3 radial = e1 * std::cos(uu) + e2 * std::sin(uu);
+    const Vec3 n = radial * std::cos(vv) + axis * std::sin(vv);
+    pts.push_back(c + radial * R + n * (r + noise(rng)));
+    nrm.push_back(n);
+  }
+  const auto f = fitTorus(pts, nrm);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->prim.type, SurfaceType::Torus);
+  EXPECT_NEAR(f->prim.radius, R, 1e-2);
+  EXPECT_NEAR(f->prim.radius2, r, 1e-2);
+  EXPECT_NEAR(norm(f->prim.point - c), 0, 1e-2);
+  EXPECT_NEAR(std::abs(dot(f->prim.axis, axis)), 1, 1e-6);
+  EXPECT_LT(f->rms, 5e-4);
+}
+
+TEST(FitTorus, UndeterminedGivesNullopt) {
+  EXPECT_FALSE(fitTorus({{0, 0, 0}}, {{0, 0, 1}}));
+  std::vector<Vec3> pts(20, Vec3{1, 2, 3}), nrm(20, Vec3{0, 0, 1});
+  EXPECT_FALSE(fitTorus(pts, nrm));
+  EXPECT_FALSE(fitTorus(pts, {}));
+  EXPECT_THROW(fitTorus(pts, {{0, 0, 1}}), Error);
+}
