@@ -37,6 +37,8 @@ find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+# Debian builds cpp-httplib as a shared library: the header alone is not enough.
+find_library(HTTPLIB_LIBRARY NAMES cpp-httplib REQUIRED)
 
 set(CADSEG_HAVE_OCCT OFF)
 if(NOT CADSEG_OCCT STREQUAL "OFF")

@@ -2,7 +2,7 @@ file(GLOB CADSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(cadseg_cli ${CADSEG_CLI_SOURCES})
 set_target_properties(cadseg_cli PROPERTIES OUTPUT_NAME cadseg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(cadseg_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HTTPLIB_INCLUDE_DIR})
-target_link_libraries(cadseg_cli PRIVATE cadseg CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(cadseg_cli PRIVATE cadseg CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${HTTPLIB_LIBRARY})
 if(TARGET cadseg_step)
   target_link_libraries(cadseg_cli PRIVATE cadseg_step)
 endif()

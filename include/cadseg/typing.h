@@ -2,6 +2,10 @@
 // fitted as plane, cylinder, cone, sphere or torus when the fit is good,
 // otherwise freeform; adjacent regions on the same surface are merged; only
 // fragments that fit nothing may be absorbed by a neighbour.
+//
+// All lengths are in the scaled frame of §3 (bounding box's longest edge 1).
+// CAD tessellations put their vertices on the exact surface, so a true
+// primitive fits to float32 noise and the tolerances can be tight.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,21 +17,37 @@
 namespace cadseg {
 
 struct TypingParams {
-  // A primitive fits when its RMS vertex distance is below fit_tolerance x
-  // the region's size (bounding-box diagonal of its vertices), and below
-  // abs_tolerance in the scaled frame (bounding box longest edge 1).
-  double fit_tolerance = 0.01;
-  double abs_tolerance = 2e-3;
-  // Adjacent regions merge when one primitive fits their union as well.
-  double merge_tolerance = 1.0;   // union RMS may be at most this x abs_tolerance
-  // Freeform fragments below this share of total area are absorbed by their
-  // largest neighbour (0 disables).
+  // A primitive fits a region when the RMS distance of the region's vertices
+  // is at most max(fit_abs_tol, fit_rel_tol x size) and the largest distance
+  // at most max_dev_factor times that; size = the diagonal of the region's
+  // vertex bounding box.
+  double fit_abs_tol = 1e-5;
+  double fit_rel_tol = 1e-3;
+  double max_dev_factor = 4.0;
+  // A plane also needs every face normal within this angle (degrees) of its
+  // normal: a one-row strip of a fillet has coplanar vertices but turning
+  // normals.
+  double plane_normal_deg = 0.5;
+  // Adjacent regions merge when every vertex of the smaller lies within
+  // merge_factor x tolerance of the larger's primitive (the smaller may be
+  // freeform: a fragment of the larger's surface).
+  double merge_factor = 2.0;
+  // Freeform regions below this share of the total area that fit nothing are
+  // absorbed by the neighbour they share the longest boundary with (0 = off).
   double absorb_area = 0.0;
+  bool merge = true;  // false: type only, no merging
 };
 
 // Refits and types every region (scaled frame), merges same-surface
-// neighbours, renumbers regions by first face. region_of_face is updated.
+// neighbours, absorbs small freeform fragments, renumbers regions by first
+// face. region_of_face (per face, -1 = none) and regions are replaced.
+// Regions passed in may carry a type hint (their `type` and `fit`).
 void typeAndMergeRegions(const Mesh& scaled, const Adjacency& adj, std::vector<int32_t>& region_of_face,
                          std::vector<Region>& regions, const TypingParams& params = {});
+
+// Types one set of faces: the simplest primitive that fits, or freeform.
+// hint: a primitive to try first (type Freeform = none).
+Region typeFaces(const Mesh& scaled, const std::vector<uint32_t>& faces, const TypingParams& params,
+                 const Primitive& hint = {});
 
 }  // namespace cadseg

@@ -1,0 +1,32 @@
+// A terminal-aware progress bar on stderr: drawn only when stderr is a TTY.
+#pragma once
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+namespace cadseg::cli {
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : on_(enabled && ::isatty(2)) {}
+  ~ProgressBar() { finish(); }
+  void update(const char* stage, double frac) {
+    if (!on_) return;
+    const int width = 30, n = int(frac * width + 0.5);
+    std::string bar(size_t(n), '#');
+    bar.resize(width, ' ');
+    std::fprintf(stderr, "\r[%s] %3d%% %-10s", bar.c_str(), int(frac * 100 + 0.5), stage);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (on_ && drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    drawn_ = false;
+  }
+
+ private:
+  bool on_;
+  bool drawn_ = false;
+};
+
+}  // namespace cadseg::cli

@@ -1,0 +1,139 @@
+// The whole method: paper §3 (split) -> §4 (sparse) -> §5 (dense) -> typing
+// and clean-up. This file alone knows the stage order.
+#include "cadseg/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/error.h"
+#include "cadseg/fit.h"
+
+namespace cadseg {
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A fitted primitive from the scaled frame back to the input's units.
+Primitive toInput(const Primitive& p, const Normalization& nz) {
+  Primitive q = p;
+  const double k = 1.0 / nz.scale;
+  switch (p.type) {
+    case SurfaceType::Plane:
+      // n . x_s = d with x_s = (x - o) s  =>  n . x = d / s + n . o
+      q.offset = p.offset * k + dot(p.axis, nz.origin);
+      break;
+    case SurfaceType::Freeform: break;
+    default:
+      q.point = nz.toInput(p.point);
+      q.radius = p.radius * k;
+      q.radius2 = p.radius2 * k;
+      break;
+  }
+  return q;
+}
+
+void checkParams(const PipelineParams& p) {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw Error(std::string("parameter ") + name + " must be a positive number (got " + std::to_string(v) + ")");
+  };
+  positive(p.typing.fit_abs_tol, "typing.fit_abs_tol");
+  positive(p.typing.fit_rel_tol, "typing.fit_rel_tol");
+  positive(p.typing.max_dev_factor, "typing.max_dev_factor");
+  positive(p.typing.merge_factor, "typing.merge_factor");
+  if (!(p.typing.absorb_area >= 0 && p.typing.absorb_area < 1))
+    throw Error("parameter typing.absorb_area must be in [0, 1)");
+  if (p.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
+}
+
+}  // namespace
+
+Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progress& progress) {
+  checkParams(params);
+  auto report = [&](const char* stage, double frac) {
+    if (progress) progress(stage, frac);
+  };
+  Segmentation out;
+  const size_t nf = mesh.numFaces();
+  out.stats.f = nf;
+  if (nf == 0) return out;
+
+  Normalization nz;
+  const Mesh s = normalized(mesh, &nz);
+  const Adjacency adj = buildAdjacency(s);
+
+  // §3: sparse / dense.
+  report("split", 0.0);
+  auto t0 = std::chrono::steady_clock::now();
+  const SplitResult split = splitSparseDense(s, adj, params.split);
+  out.stats.T_c = seconds(t0);
+  out.dense = split.dense;
+  for (uint8_t d : split.dense) out.stats.f_d += d;
+
+  // §4: planes, cylinders, cones (and dense faces glued to planar patches).
+  report("sparse", 0.1);
+  t0 = std::chrono::steady_clock::now();
+  SparseResult sparse = segmentSparse(s, adj, split.dense, params.sparse);
+  out.stats.T_s = seconds(t0);
+  out.stats.r_s = sparse.regions.size();
+
+  // §5: whatever §4 left (dense faces, and sparse faces in no region).
+  report("dense", 0.4);
+  std::vector<uint8_t> rest(nf, 0);
+  for (size_t f = 0; f < nf; ++f) rest[f] = sparse.region_of_face[f] < 0;
+  CurvatureParams cp = params.curvature;
+  MeanShiftParams mp = params.meanshift;
+  if (params.threads) cp.threads = mp.threads = params.threads;
+  const DenseResult dense = segmentDense(s, adj, rest, cp, mp);
+  out.stats.T_u = dense.seconds_curvature;
+  out.stats.T_m = dense.seconds_meanshift;
+  out.stats.r_d = dense.groups;
+  for (uint8_t r : rest) out.stats.n_f += r;
+
+  // Typing and same-surface merging over all regions.
+  report("typing", 0.8);
+  t0 = std::chrono::steady_clock::now();
+  const int32_t ns = int32_t(sparse.regions.size());
+  std::vector<int32_t> rof(nf, -1);
+  std::vector<Region> regions = std::move(sparse.regions);
+  regions.resize(size_t(ns) + dense.num_regions);
+  for (size_t f = 0; f < nf; ++f) {
+    if (sparse.region_of_face[f] >= 0) rof[f] = sparse.region_of_face[f];
+    else if (dense.region_of_face[f] >= 0) rof[f] = ns + dense.region_of_face[f];
+  }
+  typeAndMergeRegions(s, adj, rof, regions, params.typing);
+  out.stats.T_typing = seconds(t0);
+
+  // Back to input units: fits, RMS, areas; region adjacency.
+  const double k = 1.0 / nz.scale;
+  for (Region& r : regions) {
+    r.fit = toInput(r.fit, nz);
+    r.rms *= k;
+    r.area = 0;
+    for (uint32_t f : r.faces) r.area += faceArea(mesh, f);
+  }
+  out.neighbours.assign(regions.size(), {});
+  for (uint32_t e = 0; e < adj.numEdges(); ++e) {
+    const uint32_t b = adj.edge_offsets[e], n = adj.valence(e);
+    for (uint32_t i = 0; i < n; ++i)
+      for (uint32_t j = 0; j < n; ++j) {
+        const int32_t a = rof[adj.edge_he[b + i] / 3], c = rof[adj.edge_he[b + j] / 3];
+        if (a >= 0 && c >= 0 && a != c) out.neighbours[a].push_back(uint32_t(c));
+      }
+  }
+  for (auto& nb : out.neighbours) {
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+  }
+  out.region_of_face = std::move(rof);
+  out.regions = std::move(regions);
+  report("done", 1.0);
+  return out;
+}
+
+}  // namespace cadseg
