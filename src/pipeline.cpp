@@ -106,7 +106,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
     if (sparse.region_of_face[f] >= 0) rof[f] = sparse.region_of_face[f];
     else if (dense.region_of_face[f] >= 0) rof[f] = ns + dense.region_of_face[f];
   }
-  typeAndMergeRegions(s, adj, rof, regions, params.typing);
+  typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse);
   out.stats.T_typing = seconds(t0);
 
   // Back to input units: fits, RMS, areas; region adjacency.

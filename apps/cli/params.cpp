@@ -48,6 +48,12 @@ void visitParams(P& p, V&& v) {
   v("typing", "merge_factor", "--merge-factor", p.typing.merge_factor, "typing: same-surface merge tolerance, times the fit tolerance");
   v("typing", "absorb_area", "--absorb-area", p.typing.absorb_area, "typing: freeform fragments below this share of the area are absorbed (0 = off)");
   v("typing", "merge", "--typing-merge", p.typing.merge, "typing: merge adjacent regions on the same surface");
+  v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
+    "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
+  v("typing", "split_min_faces", "--split-min-faces", p.typing.split_min_faces,
+    "typing: freeform regions with at least this many faces are re-segmented by §4 (0 = off)");
+  v("typing", "plane_area_ratio", "--plane-area-ratio", p.typing.plane_area_ratio,
+    "typing: a plane found in that re-segmentation must be this many times larger than its neighbouring faces");
 }
 
 template <class T>

@@ -13,6 +13,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/mesh.h"
 #include "cadseg/segmentation.h"
+#include "cadseg/sparse.h"
 
 namespace cadseg {
 
@@ -36,14 +37,30 @@ struct TypingParams {
   // absorbed by the neighbour they share the longest boundary with (0 = off).
   double absorb_area = 0.0;
   bool merge = true;  // false: type only, no merging
+  // A cylinder or cone facet spans at most this angle (degrees) around the
+  // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
+  // flat (a chord plane), not part of the curved surface.
+  double max_facet_span_deg = 40.0;
+  // Regions that fit nothing (freeform) with at least this many faces are
+  // re-segmented on their own by §4's Algorithm 1; the pieces that fit a
+  // primitive are kept (0 disables).
+  uint32_t split_min_faces = 4;
+  // ...and a plane piece of that split is kept only when its area exceeds
+  // this times the largest neighbouring face of the region (paper §4.3's
+  // α_area rule: a blend's grid quads are planar too).
+  double plane_area_ratio = 5.0;
 };
 
 // Refits and types every region (scaled frame), merges same-surface
 // neighbours, absorbs small freeform fragments, renumbers regions by first
 // face. region_of_face (per face, -1 = none) and regions are replaced.
 // Regions passed in may carry a type hint (their `type` and `fit`).
+// Regions never continue across a non-manifold edge (touching bodies of an
+// assembly are separate surfaces). sparse: the parameters for re-segmenting
+// freeform regions.
 void typeAndMergeRegions(const Mesh& scaled, const Adjacency& adj, std::vector<int32_t>& region_of_face,
-                         std::vector<Region>& regions, const TypingParams& params = {});
+                         std::vector<Region>& regions, const TypingParams& params = {},
+                         const SparseParams& sparse = {});
 
 // Types one set of faces: the simplest primitive that fits, or freeform.
 // hint: a primitive to try first (type Freeform = none).

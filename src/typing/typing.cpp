@@ -6,8 +6,10 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <unordered_map>
 
 #include "cadseg/fit.h"
+#include "cadseg/sparse.h"
 
 namespace cadseg {
 
@@ -78,6 +80,30 @@ bool planeNormalsAgree(const Mesh& m, const std::vector<uint32_t>& faces, const 
   return true;
 }
 
+// Largest angle (degrees) a face's vertices span around a cylinder's or
+// cone's axis; 0 for other types.
+double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr) {
+  if (pr.type != SurfaceType::Cylinder && pr.type != SurfaceType::Cone) return 0;
+  const Vec3 a = normalized(pr.axis);
+  const Vec3 t = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = normalized(cross(a, t)), e2 = cross(a, e1);
+  double worst = 0;
+  for (uint32_t f : faces) {
+    double th[3];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 v = m.corner(f, c) - pr.point;
+      th[c] = std::atan2(dot(v, e2), dot(v, e1));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        double d = std::fabs(th[i] - th[j]);
+        if (d > M_PI) d = 2 * M_PI - d;
+        worst = std::max(worst, d);
+      }
+  }
+  return worst * 180.0 / M_PI;
+}
+
 std::optional<FitResult> fitType(SurfaceType t, const Sample& s, const Vec3& axis_hint) {
   switch (t) {
     case SurfaceType::Plane: return fitPlane(s.pts);
@@ -87,6 +113,79 @@ std::optional<FitResult> fitType(SurfaceType t, const Sample& s, const Vec3& axi
     case SurfaceType::Torus: return fitTorus(s.pts, s.nrm);
     default: return std::nullopt;
   }
+}
+
+
+// Relabels regions by their connected pieces through two-sided edges only:
+// a region never continues across a non-manifold edge or jumps between
+// disconnected parts. origin[new id] = old id.
+std::vector<int32_t> manifoldPieces(const Mesh& m, const Adjacency& adj, std::vector<int32_t>& rof) {
+  const size_t nf = m.numFaces();
+  std::vector<int32_t> label(nf, -1), origin;
+  std::vector<uint32_t> stack;
+  for (uint32_t s = 0; s < nf; ++s) {
+    if (rof[s] < 0 || label[s] >= 0) continue;
+    const int32_t id = int32_t(origin.size());
+    origin.push_back(rof[s]);
+    label[s] = id;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const uint32_t f = stack.back();
+      stack.pop_back();
+      for (uint32_t c = 0; c < 3; ++c) {
+        const uint32_t o = adj.pair[3 * f + c];
+        if (o == kNone) continue;
+        const uint32_t g = o / 3;
+        if (label[g] < 0 && rof[g] == rof[f]) {
+          label[g] = id;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  rof = std::move(label);
+  return origin;
+}
+
+// Re-segments one freeform region on its own with §4's Algorithm 1 (all its
+// faces sparse); returns the pieces (global face ids): the §4 regions, then
+// the connected leftovers.
+std::vector<std::vector<uint32_t>> splitBySparse(const Mesh& m, const std::vector<uint32_t>& faces,
+                                                 const SparseParams& sp) {
+  Mesh sub;
+  std::unordered_map<uint32_t, uint32_t> vmap;
+  sub.triangles.reserve(faces.size());
+  for (uint32_t f : faces) {
+    Tri t;
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t v = m.triangles[f][c];
+      auto it = vmap.find(v);
+      if (it == vmap.end()) {
+        it = vmap.emplace(v, uint32_t(sub.positions.size())).first;
+        sub.positions.push_back(m.positions[v]);
+      }
+      t[c] = it->second;
+    }
+    sub.triangles.push_back(t);
+  }
+  const Adjacency sadj = buildAdjacency(sub);
+  const SparseResult sr = segmentSparse(sub, sadj, std::vector<uint8_t>(faces.size(), 0), sp);
+  std::vector<std::vector<uint32_t>> pieces(sr.regions.size());
+  std::vector<int32_t> key(faces.size(), -1), comp;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const int32_t r = sr.region_of_face[i];
+    if (r >= 0) pieces[r].push_back(faces[i]);
+    else key[i] = 0;
+  }
+  const uint32_t nc = labelComponents(sub, sadj, key, comp);
+  const size_t base = pieces.size();
+  pieces.resize(base + nc);
+  for (size_t i = 0; i < faces.size(); ++i)
+    if (comp[i] >= 0) pieces[base + comp[i]].push_back(faces[i]);
+  std::erase_if(pieces, [](const std::vector<uint32_t>& v) { return v.empty(); });
+  for (auto& pc : pieces) std::sort(pc.begin(), pc.end());
+  std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return pieces;
 }
 
 }  // namespace
@@ -107,7 +206,7 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
-    if (accepts(e, tol, p) && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
+    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
                                 planeNormalsAgree(m, faces, fitPlane(s.pts)->prim.axis, p.plane_normal_deg))) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
@@ -121,6 +220,7 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
     auto f = fitType(t, s, t == hint.type ? hint.axis : Vec3{});
     if (!f || !accepts(*f, tol, p)) continue;
     if (t == SurfaceType::Plane && !planeNormalsAgree(m, faces, f->prim.axis, p.plane_normal_deg)) continue;
+    if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) continue;
     return finish(*f);
   }
   r.type = SurfaceType::Freeform;
@@ -130,19 +230,88 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
 }
 
 void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_t>& rof, std::vector<Region>& regions,
-                         const TypingParams& p) {
+                         const TypingParams& p, const SparseParams& sparse) {
   const size_t nf = m.numFaces();
-  // Faces per incoming region id (the per-face labels are the truth).
-  int32_t nreg = 0;
-  for (int32_t r : rof) nreg = std::max(nreg, r + 1);
+  // Faces per region piece (the per-face labels are the truth).
+  const std::vector<int32_t> origin = manifoldPieces(m, adj, rof);
+  int32_t nreg = int32_t(origin.size());
   std::vector<std::vector<uint32_t>> faces(nreg);
   for (uint32_t f = 0; f < nf; ++f)
     if (rof[f] >= 0) faces[rof[f]].push_back(f);
   std::vector<Region> typed(nreg);
   for (int32_t r = 0; r < nreg; ++r) {
-    if (faces[r].empty()) continue;
-    const Primitive hint = size_t(r) < regions.size() ? regions[r].fit : Primitive{};
+    const int32_t o = origin[r];
+    const Primitive hint = size_t(o) < regions.size() ? regions[o].fit : Primitive{};
     typed[r] = typeFaces(m, faces[r], p, hint);
+  }
+  // Freeform regions may hold several surfaces (small features meshed
+  // densely): re-segment each alone and keep the split when a piece fits.
+  if (p.split_min_faces > 0) {
+    const int32_t n0 = nreg;
+    for (int32_t r = 0; r < n0; ++r) {
+      if (typed[r].type != SurfaceType::Freeform || faces[r].size() < p.split_min_faces) continue;
+      std::vector<std::vector<uint32_t>> pieces = splitBySparse(m, faces[r], sparse);
+      if (pieces.size() <= 1) continue;
+      std::vector<Region> tp;
+      for (const auto& pc : pieces) tp.push_back(typeFaces(m, pc, p));
+      // A blend's grid quads are planar too: a plane piece is a true plane
+      // only when it is α_area times larger than every face next to it in
+      // the region (paper §4.3's area rule). The others, and freeform
+      // pieces, go back to one pool whose connected parts are retyped.
+      std::vector<int32_t> piece_of(nf, -1);
+      for (size_t i = 0; i < pieces.size(); ++i)
+        for (uint32_t f : pieces[i]) piece_of[f] = int32_t(i);
+      std::vector<uint8_t> keep(pieces.size(), 0);
+      bool any = false;
+      for (size_t i = 0; i < pieces.size(); ++i) {
+        if (tp[i].type == SurfaceType::Freeform) continue;
+        if (tp[i].type == SurfaceType::Plane) {
+          double nb = 0;
+          for (uint32_t f : pieces[i])
+            adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+              if (piece_of[g] >= 0 && piece_of[g] != int32_t(i)) nb = std::max(nb, faceArea(m, g));
+            });
+          if (tp[i].area <= p.plane_area_ratio * nb) continue;
+        }
+        keep[i] = 1;
+        any = true;
+      }
+      if (!any) continue;
+      {
+        std::vector<std::vector<uint32_t>> kept;
+        std::vector<Region> ktp;
+        std::vector<int32_t> key(nf, -1), comp;
+        for (size_t i = 0; i < pieces.size(); ++i) {
+          if (keep[i]) {
+            kept.push_back(std::move(pieces[i]));
+            ktp.push_back(std::move(tp[i]));
+          } else {
+            for (uint32_t f : pieces[i]) key[f] = 0;
+          }
+        }
+        const uint32_t nc = labelComponents(m, adj, key, comp);
+        std::vector<std::vector<uint32_t>> pool(nc);
+        for (uint32_t f : faces[r])
+          if (comp[f] >= 0) pool[comp[f]].push_back(f);
+        for (auto& pc : pool) {
+          ktp.push_back(typeFaces(m, pc, p));
+          kept.push_back(std::move(pc));
+        }
+        pieces = std::move(kept);
+        tp = std::move(ktp);
+      }
+      for (size_t i = 0; i < pieces.size(); ++i) {
+        int32_t id = r;
+        if (i > 0) {
+          id = nreg++;
+          faces.emplace_back();
+          typed.emplace_back();
+        }
+        faces[id] = pieces[i];
+        typed[id] = std::move(tp[i]);
+        for (uint32_t f : pieces[i]) rof[f] = id;
+      }
+    }
   }
 
   // Same-surface merging over the region adjacency graph: pairs in order of
@@ -158,7 +327,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     std::map<std::pair<int32_t, int32_t>, double> len;
     for (uint32_t e = 0; e < adj.numEdges(); ++e) {
       const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
-      if (k < 2) continue;
+      if (k != 2) continue;  // boundary, or non-manifold: bodies touch there
       const uint32_t h0 = adj.edge_he[b];
       const Tri& t = m.triangles[h0 / 3];
       const double l = norm(m.positions[t[h0 % 3]] - m.positions[t[(h0 % 3 + 1) % 3]]);
@@ -221,6 +390,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         if (!(e.max_dev <= tol)) continue;
         if (pb.type == SurfaceType::Plane && !planeNormalsAgree(m, gfaces[small], pb.axis, p.plane_normal_deg))
           continue;
+        if (maxFacetSpan(m, gfaces[small], pb) > p.max_facet_span_deg) continue;
         unite(small, big);
         changed = true;
       }
