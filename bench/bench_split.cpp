@@ -1,7 +1,10 @@
 // §3 timing: metric + sort + the paper's clustering (and the robust rule) on
 // a 1M-triangle mesh with distinct m values: a finely tessellated torus
 // ring (regular dense triangles) beside long strips (sparse), each vertex
-// jittered so no two faces share m.
+// jittered so no two faces share m. BM_SplitSparseDenseWhole/RULE/ALL:
+// RULE 1 paper, 0 robust; ALL 1 clusters every face (tiny_area 0; with the
+// default 1e-5 the torus faces are tiny and only the 200k strip faces are
+// clustered).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -57,13 +60,13 @@ const Mesh& mesh() {
   return m;
 }
 
+// What splitSparseDense does for the paper's rule: the metric, the sort by
+// (log m, face id) and the clustering, on all 1M faces.
 void BM_MetricSortPaper(benchmark::State& st) {
   const Mesh& m = mesh();
   for (auto _ : st) {
     std::vector<double> lm = logMetric(m);
-    std::vector<uint32_t> order(lm.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return lm[a] != lm[b] ? lm[a] < lm[b] : a < b; });
+    const std::vector<uint32_t> order = detail::sortByLogM(lm);
     std::vector<double> sorted(lm.size());
     for (size_t i = 0; i < sorted.size(); ++i) sorted[i] = lm[order[i]];
     benchmark::DoNotOptimize(paperDividingIndex(sorted));
@@ -71,8 +74,45 @@ void BM_MetricSortPaper(benchmark::State& st) {
   st.counters["faces"] = static_cast<double>(m.numFaces());
 }
 
+void BM_MetricOnly(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(logMetric(mesh()).data());
+}
+
+void BM_SortOnly(benchmark::State& st) {
+  const std::vector<double> lm = logMetric(mesh());
+  for (auto _ : st) benchmark::DoNotOptimize(detail::sortByLogM(lm).data());
+}
+
+// The same comparison sort as the library used before the radix sort.
+void BM_StdSortOnly(benchmark::State& st) {
+  const std::vector<double> lm = logMetric(mesh());
+  for (auto _ : st) {
+    std::vector<uint32_t> order(lm.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return lm[a] != lm[b] ? lm[a] < lm[b] : a < b; });
+    benchmark::DoNotOptimize(order.data());
+  }
+}
+
 void BM_PaperClusteringOnly(benchmark::State& st) {
   std::vector<double> lm = logMetric(mesh());
+  std::sort(lm.begin(), lm.end());
+  for (auto _ : st) benchmark::DoNotOptimize(paperDividingIndex(lm));
+}
+
+// The exact heap alone (what paperDividingIndex falls back to when equal
+// values make the O(n) merging hand over).
+void BM_PaperHeapOnly(benchmark::State& st) {
+  std::vector<double> lm = logMetric(mesh());
+  std::sort(lm.begin(), lm.end());
+  for (auto _ : st) benchmark::DoNotOptimize(detail::paperDividingIndexHeap(lm));
+}
+
+// Many equal values (log m rounded to 1e-3, as a regular tessellation's
+// repeated triangles give): paperDividingIndex takes the heap.
+void BM_PaperClusteringTies(benchmark::State& st) {
+  std::vector<double> lm = logMetric(mesh());
+  for (double& x : lm) x = std::round(x * 1000) / 1000;
   std::sort(lm.begin(), lm.end());
   for (auto _ : st) benchmark::DoNotOptimize(paperDividingIndex(lm));
 }
@@ -88,13 +128,19 @@ void BM_SplitSparseDenseWhole(benchmark::State& st) {
   const Adjacency adj = buildAdjacency(m);
   SplitParams p;
   p.rule = st.range(0) ? SplitRule::Paper : SplitRule::Robust;
+  if (st.range(1)) p.tiny_area = 0;  // all 1M faces in the clustering
   for (auto _ : st) benchmark::DoNotOptimize(splitSparseDense(m, adj, p).dense_count);
 }
 
 }  // namespace
 
 BENCHMARK(BM_MetricSortPaper)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MetricOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SortOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StdSortOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperClusteringOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperHeapOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperClusteringTies)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobustRuleOnly)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SplitSparseDenseWhole)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplitSparseDenseWhole)->Args({1, 0})->Args({0, 0})->Args({1, 1})->Args({0, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <queue>
+#include <cstring>
 #include <string>
 
 #include "cadseg/error.h"
@@ -101,76 +101,201 @@ size_t robustDividingIndex(const std::vector<double>& v, const std::vector<doubl
 
 }  // namespace detail
 
-std::vector<double> logMetric(const Mesh& scaled, std::vector<uint32_t>* degenerate) {
+namespace detail {
+
+// One pass: the metric and the area (the same expression as faceArea, so
+// the tiny-face test sees the same values). The shortest and longest edge
+// are picked on squared lengths (sqrt is monotone: the same two lengths).
+void logMetricAndArea(const Mesh& scaled, std::vector<double>& log_m, std::vector<double>* area,
+                      std::vector<uint32_t>* degenerate) {
   const size_t nf = scaled.numFaces();
-  std::vector<double> out(nf);
+  log_m.resize(nf);
+  if (area) area->resize(nf);
   if (degenerate) degenerate->clear();
+  const Vec3* pos = scaled.positions.data();
   for (size_t f = 0; f < nf; ++f) {
-    const Vec3 &a = scaled.corner(f, 0), &b = scaled.corner(f, 1), &c = scaled.corner(f, 2);
-    const double l0 = norm(b - a), l1 = norm(c - b), l2 = norm(a - c);
-    const double lmin = std::min({l0, l1, l2}), lmax = std::max({l0, l1, l2});
-    const double area = 0.5 * norm(cross(b - a, c - a));
+    const auto& t = scaled.triangles[f];
+    const Vec3 &a = pos[t[0]], &b = pos[t[1]], &c = pos[t[2]];
+    const Vec3 e0 = b - a, e1 = c - b, e2 = a - c;
+    const double q0 = norm2(e0), q1 = norm2(e1), q2 = norm2(e2);
+    const double qmin = std::min({q0, q1, q2}), qmax = std::max({q0, q1, q2});
+    const double ar = 0.5 * norm(cross(e0, c - a));
+    if (area) (*area)[f] = ar;
     double lm = kDegenerateLogM;
-    if (lmin > 0 && area > 0) {
-      lm = std::log(area) + std::log(lmax / lmin);
+    if (qmin > 0 && ar > 0) {
+      lm = std::log(ar) + std::log(std::sqrt(qmax) / std::sqrt(qmin));
       if (!std::isfinite(lm)) lm = kDegenerateLogM;  // non-finite input coordinates
     }
     if (lm == kDegenerateLogM && degenerate) degenerate->push_back(static_cast<uint32_t>(f));
-    out[f] = lm;
+    log_m[f] = lm;
   }
+}
+
+// Stable LSD radix sort of (key, face) on 11-bit digits of the 64-bit
+// order-preserving image of the double; digits equal on all faces are
+// skipped. Faces enter in id order, so equal values stay in id order.
+std::vector<uint32_t> sortByLogM(const std::vector<double>& log_m, const std::vector<uint8_t>* left_out) {
+  struct KV {
+    uint64_t key;
+    uint32_t face;
+  };
+  std::vector<KV> a, b;
+  a.reserve(log_m.size());
+  for (size_t f = 0; f < log_m.size(); ++f) {
+    if (left_out && (*left_out)[f]) continue;
+    const double x = log_m[f] + 0.0;  // -0 as +0, as the comparison sees them
+    uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    u = (u >> 63) ? ~u : (u | (uint64_t{1} << 63));
+    a.push_back({u, static_cast<uint32_t>(f)});
+  }
+  const size_t n = a.size();
+  constexpr int kBits = 11, kPasses = 6;
+  constexpr size_t kBuckets = size_t{1} << kBits;
+  std::vector<uint32_t> hist(kPasses * kBuckets, 0);
+  for (const KV& e : a)
+    for (int p = 0; p < kPasses; ++p) ++hist[p * kBuckets + ((e.key >> (p * kBits)) & (kBuckets - 1))];
+  b.resize(n);
+  for (int p = 0; p < kPasses; ++p) {
+    uint32_t* h = &hist[p * kBuckets];
+    const uint32_t first = static_cast<uint32_t>(n ? (a[0].key >> (p * kBits)) & (kBuckets - 1) : 0);
+    if (h[first] == n) continue;  // one digit value: order unchanged
+    uint32_t sum = 0;
+    for (size_t k = 0; k < kBuckets; ++k) {
+      const uint32_t c = h[k];
+      h[k] = sum;
+      sum += c;
+    }
+    for (const KV& e : a) b[h[(e.key >> (p * kBits)) & (kBuckets - 1)]++] = e;
+    a.swap(b);
+  }
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = a[i].face;
+  return order;
+}
+
+}  // namespace detail
+
+std::vector<double> logMetric(const Mesh& scaled, std::vector<uint32_t>* degenerate) {
+  std::vector<double> out;
+  detail::logMetricAndArea(scaled, out, nullptr, degenerate);
   return out;
 }
 
-// The paper's clustering in O(n log n). Every merge joins two neighbours of
-// the sorted list; the merged value (a mean of the union) lies between the
-// two values, so the list stays sorted and "insert back by value" never
-// moves a cluster. Clusters are a doubly linked list over their first
-// index; a min-heap holds (distance, left cluster start) for adjacent pairs,
-// and entries made stale by a merge are skipped by a version check. Ties go
-// to the leftmost pair, the same as the brute-force reference.
-size_t paperDividingIndex(const std::vector<double>& v) {
-  detail::checkSorted(v);
+namespace detail {
+
+namespace {
+
+// Merges cluster r into its left neighbour l (the arithmetic of the
+// brute-force reference, so values agree bit for bit).
+struct Clusters {
+  std::vector<uint32_t> next, prev, size;
+  std::vector<double> log_sum, value;
+  explicit Clusters(const std::vector<double>& v) : next(v.size()), prev(v.size()), size(v.size(), 1), log_sum(v), value(v) {
+    const size_t n = v.size();
+    for (size_t i = 0; i < n; ++i) {
+      next[i] = static_cast<uint32_t>(i + 1);
+      prev[i] = i == 0 ? kNone : static_cast<uint32_t>(i - 1);
+    }
+  }
+  // Returns the merged value; the list links are updated.
+  double merge(uint32_t l, uint32_t r) {
+    const double ls = logAddExp(log_sum[l], log_sum[r]);
+    const uint32_t sz = size[l] + size[r];
+    const double val = ls - std::log(static_cast<double>(sz));
+    log_sum[l] = ls;
+    size[l] = sz;
+    value[l] = val;
+    const uint32_t nx = next[r];
+    next[l] = nx;
+    if (nx < next.size()) prev[nx] = l;
+    return val;
+  }
+  double dist(uint32_t a, uint32_t b) const { return std::fabs(value[a] - value[b]); }
+};
+
+}  // namespace
+
+// Local-minimum merging in O(n). A pair of neighbouring clusters whose
+// distance is below its left neighbour pair's and not above its right
+// neighbour pair's is merged by the greedy rule too, with the same two
+// clusters: its own distance does not change until it merges, and as long
+// as every merged value lies between its parts (the list stays sorted) its
+// neighbour pairs' distances only grow, and merging it early leaves the
+// order of the other greedy merges unchanged (ties included: a tie goes to
+// the leftmost pair, and the pair on the right can only tie). So merging
+// such pairs in any order, down to two clusters, reaches the greedy's state.
+// A cursor c walks the list keeping the pair distances up to c strictly
+// decreasing; the pair left of c is then such a pair as soon as the pair
+// right of c is not smaller (or c is the last cluster).
+// Rounding can put a merged value an ulp outside its parts (equal values
+// are common in CAD meshes); the argument then does not hold, and this
+// returns kNoIndex for the exact heap below to decide.
+size_t paperDividingIndexChain(const std::vector<double>& v) {
   const size_t n = v.size();
   if (n < 2) return 0;
-  if (n > 0xFFFFFFF0u) throw Error("split: more than 4e9 faces are not supported");
-  // Per cluster (indexed by its first position): log of the sum of m, size,
-  // and its value log(mean m) = log_sum - log(size), computed as
-  // clusterDistance does so the two implementations agree bit for bit.
-  std::vector<uint32_t> next(n), prev(n), size(n, 1), version(n, 0);
-  std::vector<double> log_sum(v), value(v);
-  for (size_t i = 0; i < n; ++i) {
-    next[i] = static_cast<uint32_t>(i + 1);
-    prev[i] = i == 0 ? kNone : static_cast<uint32_t>(i - 1);
+  Clusters cl(v);
+  size_t clusters = n;
+  uint32_t c = 1;
+  while (clusters > 2) {
+    const uint32_t p = cl.prev[c], nx = cl.next[c];
+    const double d_left = cl.dist(p, c);
+    if (nx < n && d_left > cl.dist(c, nx)) {  // pair distances still decreasing: extend
+      c = nx;
+      continue;
+    }
+    const double lo = cl.value[p], hi = cl.value[c];
+    const double val = cl.merge(p, c);
+    if (!(val >= lo && val <= hi)) return kNoIndex;
+    --clusters;
+    // The merged cluster's left pair grew; step back if it is no longer
+    // below the pair on its left. The cursor always has a left neighbour.
+    c = p;
+    const uint32_t pp = cl.prev[p];
+    if (pp == kNone) {
+      c = cl.next[p];
+    } else if (cl.prev[pp] != kNone && cl.dist(cl.prev[pp], pp) <= cl.dist(pp, p)) {
+      c = pp;
+    }
   }
+  return cl.size[0];
+}
+
+// The exact greedy: an indexed 4-ary min-heap over the adjacent pairs (one
+// entry per pair, keyed by distance then left cluster start, the brute-force
+// tie-break), each pair named by its left cluster's first index; a merge
+// removes one pair and re-keys its two neighbour pairs in place. O(n log n),
+// no allocation after the start, no assumption on the rounding.
+size_t paperDividingIndexHeap(const std::vector<double>& v) {
+  const size_t n = v.size();
+  if (n < 2) return 0;
+  Clusters cl(v);
   struct Entry {
     double d;
-    uint32_t left, right, vl, vr;
-    bool operator>(const Entry& o) const { return d != o.d ? d > o.d : left > o.left; }
+    uint32_t id;
   };
-  std::vector<Entry> init;
-  init.reserve(2 * n);
-  for (uint32_t i = 0; i + 1 < n; ++i) init.push_back({std::fabs(v[i] - v[i + 1]), i, i + 1, 0, 0});
-  // A 4-ary min-heap: half the depth of a binary heap and its children in
-  // adjacent cache lines (the heap of 1M faces is tens of MB). The valid
-  // entry for a pair is unique, so the pop order among equal keys does not
-  // change the result.
-  std::vector<Entry>& heap = init;
-  auto less = [](const Entry& a, const Entry& b) { return b > a; };
+  const size_t m0 = n - 1;
+  std::vector<Entry> heap(m0);
+  std::vector<uint32_t> pos(n, kNone);
+  for (uint32_t i = 0; i < m0; ++i) heap[i] = {std::fabs(v[i] - v[i + 1]), i};
+  size_t m = m0;
+  auto less = [](const Entry& a, const Entry& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); };
   auto siftDown = [&](size_t i) {
-    const size_t m = heap.size();
     const Entry x = heap[i];
     for (;;) {
       const size_t c0 = 4 * i + 1;
       if (c0 >= m) break;
       size_t best = c0;
       const size_t cend = std::min(c0 + 4, m);
-      for (size_t c = c0 + 1; c < cend; ++c)
-        if (less(heap[c], heap[best])) best = c;
+      for (size_t k = c0 + 1; k < cend; ++k)
+        if (less(heap[k], heap[best])) best = k;
       if (!less(heap[best], x)) break;
       heap[i] = heap[best];
+      pos[heap[i].id] = static_cast<uint32_t>(i);
       i = best;
     }
     heap[i] = x;
+    pos[x.id] = static_cast<uint32_t>(i);
   };
   auto siftUp = [&](size_t i) {
     const Entry x = heap[i];
@@ -178,37 +303,57 @@ size_t paperDividingIndex(const std::vector<double>& v) {
       const size_t parent = (i - 1) / 4;
       if (!less(x, heap[parent])) break;
       heap[i] = heap[parent];
+      pos[heap[i].id] = static_cast<uint32_t>(i);
       i = parent;
     }
     heap[i] = x;
+    pos[x.id] = static_cast<uint32_t>(i);
   };
-  for (size_t i = heap.size() / 4 + 1; i-- > 0;)
-    if (i < heap.size()) siftDown(i);
-  std::vector<uint8_t> alive(n, 1);
-  size_t clusters = n;
-  auto push = [&](uint32_t l, uint32_t r) {
-    heap.push_back({std::fabs(value[l] - value[r]), l, r, version[l], version[r]});
-    siftUp(heap.size() - 1);
+  auto update = [&](size_t i) {
+    if (i > 0 && less(heap[i], heap[(i - 1) / 4])) siftUp(i);
+    else siftDown(i);
   };
-  while (clusters > 2) {
-    const Entry e = heap.front();
-    heap.front() = heap.back();
-    heap.pop_back();
-    if (!heap.empty()) siftDown(0);
-    if (!alive[e.left] || !alive[e.right] || version[e.left] != e.vl || version[e.right] != e.vr) continue;
-    const uint32_t l = e.left, r = e.right;
-    log_sum[l] = detail::logAddExp(log_sum[l], log_sum[r]);
-    size[l] += size[r];
-    value[l] = log_sum[l] - std::log(static_cast<double>(size[l]));
-    ++version[l];
-    alive[r] = 0;
-    next[l] = next[r];
-    if (next[l] < n) prev[next[l]] = l;
-    --clusters;
-    if (prev[l] != kNone) push(prev[l], l);
-    if (next[l] < n) push(l, next[l]);
+  auto rekey = [&](uint32_t id, double d) {
+    const size_t i = pos[id];
+    heap[i].d = d;
+    update(i);
+  };
+  auto erase = [&](uint32_t id) {
+    const size_t i = pos[id];
+    pos[id] = kNone;
+    --m;
+    if (i == m) return;
+    heap[i] = heap[m];
+    pos[heap[i].id] = static_cast<uint32_t>(i);
+    update(i);
+  };
+  for (size_t i = 0; i < m; ++i) pos[heap[i].id] = static_cast<uint32_t>(i);
+  for (size_t i = m / 4 + 1; i-- > 0;)
+    if (i < m) siftDown(i);
+  for (size_t clusters = n; clusters > 2; --clusters) {
+    const uint32_t l = heap[0].id, r = cl.next[l];
+    const uint32_t nx = cl.next[r];
+    if (nx < n) erase(r);   // pair (r, nx) becomes pair (l, nx)
+    cl.merge(l, r);
+    if (nx < n) rekey(l, cl.dist(l, nx));
+    else erase(l);
+    const uint32_t pl = cl.prev[l];
+    if (pl != kNone) rekey(pl, cl.dist(pl, l));
   }
-  return size[0];
+  return cl.size[0];
+}
+
+}  // namespace detail
+
+// The paper's clustering: the O(n) local-minimum merging, exact whenever
+// the rounding keeps every merged value between its parts, else the exact
+// O(n log n) heap. Both give the brute-force reference's index.
+size_t paperDividingIndex(const std::vector<double>& v) {
+  detail::checkSorted(v);
+  if (v.size() < 2) return 0;
+  if (v.size() > 0xFFFFFFF0u) throw Error("split: more than 4e9 faces are not supported");
+  const size_t k = detail::paperDividingIndexChain(v);
+  return k != detail::kNoIndex ? k : detail::paperDividingIndexHeap(v);
 }
 
 namespace {
@@ -232,9 +377,9 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   if (adj.pair.size() != 3 * nf)
     throw Error("split: the adjacency does not belong to this mesh (rebuild it with buildAdjacency)");
   SplitResult r;
-  r.log_m = logMetric(scaled, &r.degenerate);
+  std::vector<double> area;
+  detail::logMetricAndArea(scaled, r.log_m, &area, &r.degenerate);
   r.dense.assign(nf, 0);
-  const std::vector<double> area = faceAreas(scaled);
 
   // Faces in the clustering: not degenerate and not tiny (paper's pre-processing).
   std::vector<uint8_t> left_out(nf, 0);
@@ -243,11 +388,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     if (area[f] < p.tiny_area) left_out[f] = 1;
   for (size_t f = 0; f < nf; ++f)
     if (left_out[f]) r.tiny.push_back(static_cast<uint32_t>(f));
-  for (size_t f = 0; f < nf; ++f)
-    if (!left_out[f]) r.order.push_back(static_cast<uint32_t>(f));
-  std::sort(r.order.begin(), r.order.end(), [&](uint32_t a, uint32_t b) {
-    return r.log_m[a] != r.log_m[b] ? r.log_m[a] < r.log_m[b] : a < b;
-  });
+  r.order = detail::sortByLogM(r.log_m, &left_out);  // by (log m, face id)
 
   if (p.no_split) {
     r.threshold_log_m = -std::numeric_limits<double>::infinity();

@@ -2,13 +2,24 @@
 // for the tests and the measurement program (bench/split_quality.cpp).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
+
+#include "cadseg/mesh.h"
 
 namespace cadseg::detail {
 
 // Distance of the paper's clustering between two clusters given by the log
 // of the sum of their members' m and their sizes: |log mean1 - log mean2|.
 double clusterDistance(double log_sum1, size_t n1, double log_sum2, size_t n2);
+// logMetric with each face's area (as faceArea) in the same pass; area
+// and degenerate may be null.
+void logMetricAndArea(const Mesh& scaled, std::vector<double>& log_m, std::vector<double>* area,
+                      std::vector<uint32_t>* degenerate);
+// The faces not left out (left_out null: all), sorted by (log m, face id)
+// ascending, as std::sort with that comparison gives. O(n) (radix sort).
+std::vector<uint32_t> sortByLogM(const std::vector<double>& log_m, const std::vector<uint8_t>* left_out = nullptr);
+
 // log(exp(a) + exp(b)) without overflow or underflow.
 double logAddExp(double a, double b);
 
@@ -16,6 +27,15 @@ double logAddExp(double a, double b);
 // same tie-breaking (smallest distance, then leftmost pair) as
 // paperDividingIndex. Reference for the tests.
 size_t paperDividingIndexBruteForce(const std::vector<double>& sorted_log_m);
+
+// The two implementations behind paperDividingIndex (no input checks;
+// sorted_log_m ascending, finite, fewer than 2^32 values).
+inline constexpr size_t kNoIndex = static_cast<size_t>(-1);
+// O(n) local-minimum merging; kNoIndex where rounding put a merged value
+// outside its parts (the result would then not be guaranteed).
+size_t paperDividingIndexChain(const std::vector<double>& sorted_log_m);
+// O(n log n) exact greedy with an indexed heap.
+size_t paperDividingIndexHeap(const std::vector<double>& sorted_log_m);
 
 // cadseg's robust rule (documented in split.cpp). sorted_log_m ascending;
 // weights (same size, >= 0) are the faces' areas in the same order.

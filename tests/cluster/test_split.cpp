@@ -200,3 +200,97 @@ TEST(Split, DegenerateFaceTakesNeighboursSide) {
     for (double v : r.log_m) EXPECT_TRUE(std::isfinite(v));
   }
 }
+
+namespace {
+
+std::vector<double> randomSorted(std::mt19937_64& rng, size_t n, int kind) {
+  std::vector<double> v(n);
+  for (auto& x : v) {
+    if (kind == 0) x = std::normal_distribution<double>(-8, 3)(rng);
+    else if (kind == 1) x = std::floor(std::uniform_real_distribution<double>(-5, 5)(rng));
+    else if (kind == 2) x = 0.5 * static_cast<double>(rng() % 7);
+    else if (kind == 3) x = (rng() % 3 == 0 ? -14.0 : -3.0) + std::normal_distribution<double>(0, 0.7)(rng);
+    else x = -10.0 + 0.1 * static_cast<double>(rng() % 40);  // inexact values with equal gaps
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+}  // namespace
+
+// Both implementations behind paperDividingIndex, each against the
+// reference: the O(n) local-minimum merging (where it accepts the input) and
+// the exact heap (always).
+TEST(PaperClustering, ChainAndHeapMatchBruteForce) {
+  std::mt19937_64 rng(777);
+  int chain_used = 0, chain_refused = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const size_t n = 1 + rng() % 200;
+    const auto v = randomSorted(rng, n, trial % 5);
+    const size_t ref = detail::paperDividingIndexBruteForce(v);
+    EXPECT_EQ(detail::paperDividingIndexHeap(v), ref) << "trial " << trial;
+    const size_t k = detail::paperDividingIndexChain(v);
+    if (k == detail::kNoIndex) {
+      ++chain_refused;
+    } else {
+      ++chain_used;
+      EXPECT_EQ(k, ref) << "trial " << trial;
+    }
+    EXPECT_EQ(paperDividingIndex(v), ref) << "trial " << trial;
+  }
+  // Both paths are exercised: continuous values pass the chain, equal
+  // values make it hand over to the heap.
+  EXPECT_GT(chain_used, 500);
+  EXPECT_GT(chain_refused, 50);
+}
+
+TEST(SortByLogM, SameAsComparisonSort) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const size_t n = rng() % 5000;
+    std::vector<double> lm(n);
+    for (auto& x : lm) {
+      const int k = static_cast<int>(rng() % 4);
+      x = k == 0 ? std::floor(std::normal_distribution<double>(0, 4)(rng))  // ties, signs, zeros
+          : k == 1 ? kDegenerateLogM
+                   : std::normal_distribution<double>(-10, 5)(rng);
+    }
+    std::vector<uint8_t> left_out(n);
+    for (auto& b : left_out) b = rng() % 5 == 0;
+    std::vector<uint32_t> expect;
+    for (uint32_t f = 0; f < n; ++f)
+      if (!left_out[f]) expect.push_back(f);
+    std::sort(expect.begin(), expect.end(),
+              [&](uint32_t a, uint32_t b) { return lm[a] != lm[b] ? lm[a] < lm[b] : a < b; });
+    EXPECT_EQ(detail::sortByLogM(lm, &left_out), expect);
+    std::vector<uint32_t> all(n);
+    for (uint32_t f = 0; f < n; ++f) all[f] = f;
+    std::sort(all.begin(), all.end(), [&](uint32_t a, uint32_t b) { return lm[a] != lm[b] ? lm[a] < lm[b] : a < b; });
+    EXPECT_EQ(detail::sortByLogM(lm), all);
+  }
+}
+
+TEST(LogMetric, SameBitsAsTheDefinitionAndAreas) {
+  // m = area * longest / shortest edge, computed plainly; the one-pass
+  // metric must give the same doubles, and the same areas as faceAreas.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  Mesh m;
+  for (int i = 0; i < 3000; ++i) m.positions.push_back({u(rng), u(rng), 0.01 * u(rng)});
+  for (int i = 0; i < 3000; ++i)
+    m.triangles.push_back({static_cast<uint32_t>(rng() % 3000), static_cast<uint32_t>(rng() % 3000),
+                           static_cast<uint32_t>(rng() % 3000)});
+  std::vector<double> lm, area;
+  std::vector<uint32_t> deg;
+  detail::logMetricAndArea(m, lm, &area, &deg);
+  EXPECT_EQ(area, faceAreas(m));
+  EXPECT_EQ(lm, logMetric(m));
+  for (size_t f = 0; f < m.numFaces(); ++f) {
+    const Vec3 &a = m.corner(f, 0), &b = m.corner(f, 1), &c = m.corner(f, 2);
+    const double l0 = norm(b - a), l1 = norm(c - b), l2 = norm(a - c);
+    const double lmin = std::min({l0, l1, l2}), lmax = std::max({l0, l1, l2});
+    const double ar = 0.5 * norm(cross(b - a, c - a));
+    const double expect = lmin > 0 && ar > 0 ? std::log(ar) + std::log(lmax / lmin) : kDegenerateLogM;
+    EXPECT_EQ(lm[f], expect) << f;
+  }
+}
