@@ -186,33 +186,41 @@ namespace detail {
 
 namespace {
 
-// Merges cluster r into its left neighbour l (the arithmetic of the
-// brute-force reference, so values agree bit for bit).
+// The clusters of the sorted list, merged with the arithmetic of the
+// brute-force reference, so the values agree bit for bit.
 struct Clusters {
-  std::vector<uint32_t> next, prev, size;
-  std::vector<double> log_sum, value;
-  explicit Clusters(const std::vector<double>& v) : next(v.size()), prev(v.size()), size(v.size(), 1), log_sum(v), value(v) {
+  // One record per cluster, indexed by its first position: the greedy
+  // touches a few clusters anywhere in the list per merge, so a cluster's
+  // fields share one cache line (measured on bench_split: about the same
+  // time as one array per field; the heap's memory traffic dominates).
+  struct C {
+    double log_sum, value;
+    uint32_t next, prev, size, pad;
+  };
+  std::vector<C> c;
+  explicit Clusters(const std::vector<double>& v) : c(v.size()) {
     const size_t n = v.size();
-    for (size_t i = 0; i < n; ++i) {
-      next[i] = static_cast<uint32_t>(i + 1);
-      prev[i] = i == 0 ? kNone : static_cast<uint32_t>(i - 1);
-    }
+    for (size_t i = 0; i < n; ++i)
+      c[i] = {v[i], v[i], static_cast<uint32_t>(i + 1), i == 0 ? kNone : static_cast<uint32_t>(i - 1), 1, 0};
   }
-  // Returns the merged value; the list links are updated.
+  uint32_t next(uint32_t i) const { return c[i].next; }
+  uint32_t prev(uint32_t i) const { return c[i].prev; }
+  uint32_t size(uint32_t i) const { return c[i].size; }
+  double value(uint32_t i) const { return c[i].value; }
+  // Merges cluster r into its left neighbour l; returns the merged value.
   double merge(uint32_t l, uint32_t r) {
-    const double ls = logAddExp(log_sum[l], log_sum[r]);
-    const uint32_t sz = size[l] + size[r];
-    const double val = ls - std::log(static_cast<double>(sz));
-    log_sum[l] = ls;
-    size[l] = sz;
-    value[l] = val;
-    const uint32_t nx = next[r];
-    next[l] = nx;
-    if (nx < next.size()) prev[nx] = l;
-    return val;
+    C& L = c[l];
+    const C& R = c[r];
+    L.log_sum = logAddExp(L.log_sum, R.log_sum);
+    L.size += R.size;
+    L.value = L.log_sum - std::log(static_cast<double>(L.size));
+    L.next = R.next;
+    if (L.next < c.size()) c[L.next].prev = l;
+    return L.value;
   }
-  double dist(uint32_t a, uint32_t b) const { return std::fabs(value[a] - value[b]); }
+  double dist(uint32_t a, uint32_t b) const { return std::fabs(c[a].value - c[b].value); }
 };
+
 
 }  // namespace
 
@@ -238,27 +246,27 @@ size_t paperDividingIndexChain(const std::vector<double>& v) {
   size_t clusters = n;
   uint32_t c = 1;
   while (clusters > 2) {
-    const uint32_t p = cl.prev[c], nx = cl.next[c];
+    const uint32_t p = cl.prev(c), nx = cl.next(c);
     const double d_left = cl.dist(p, c);
     if (nx < n && d_left > cl.dist(c, nx)) {  // pair distances still decreasing: extend
       c = nx;
       continue;
     }
-    const double lo = cl.value[p], hi = cl.value[c];
+    const double lo = cl.value(p), hi = cl.value(c);
     const double val = cl.merge(p, c);
     if (!(val >= lo && val <= hi)) return kNoIndex;
     --clusters;
     // The merged cluster's left pair grew; step back if it is no longer
     // below the pair on its left. The cursor always has a left neighbour.
     c = p;
-    const uint32_t pp = cl.prev[p];
+    const uint32_t pp = cl.prev(p);
     if (pp == kNone) {
-      c = cl.next[p];
-    } else if (cl.prev[pp] != kNone && cl.dist(cl.prev[pp], pp) <= cl.dist(pp, p)) {
+      c = cl.next(p);
+    } else if (cl.prev(pp) != kNone && cl.dist(cl.prev(pp), pp) <= cl.dist(pp, p)) {
       c = pp;
     }
   }
-  return cl.size[0];
+  return cl.size(0);
 }
 
 // The exact greedy: an indexed 4-ary min-heap over the adjacent pairs (one
@@ -331,23 +339,26 @@ size_t paperDividingIndexHeap(const std::vector<double>& v) {
   for (size_t i = m / 4 + 1; i-- > 0;)
     if (i < m) siftDown(i);
   for (size_t clusters = n; clusters > 2; --clusters) {
-    const uint32_t l = heap[0].id, r = cl.next[l];
-    const uint32_t nx = cl.next[r];
+    const uint32_t l = heap[0].id, r = cl.next(l);
+    const uint32_t nx = cl.next(r);
     if (nx < n) erase(r);   // pair (r, nx) becomes pair (l, nx)
     cl.merge(l, r);
     if (nx < n) rekey(l, cl.dist(l, nx));
     else erase(l);
-    const uint32_t pl = cl.prev[l];
+    const uint32_t pl = cl.prev(l);
     if (pl != kNone) rekey(pl, cl.dist(pl, l));
   }
-  return cl.size[0];
+  return cl.size(0);
 }
 
 }  // namespace detail
 
-// The paper's clustering: the O(n) local-minimum merging, exact whenever
-// the rounding keeps every merged value between its parts, else the exact
-// O(n log n) heap. Both give the brute-force reference's index.
+// The paper's clustering: the O(n) local-minimum merging where the
+// rounding keeps every merged value between its parts, else the exact
+// O(n log n) heap. Both give the brute-force reference's index. Equal or
+// ulp-close values (repeated triangles, common in CAD tessellations) make
+// the merging hand over, typically late in its run; it costs a few percent
+// of the heap's time.
 size_t paperDividingIndex(const std::vector<double>& v) {
   detail::checkSorted(v);
   if (v.size() < 2) return 0;
