@@ -278,52 +278,70 @@ size_t paperDividingIndexHeap(const std::vector<double>& v) {
   const size_t n = v.size();
   if (n < 2) return 0;
   Clusters cl(v);
-  struct Entry {
-    double d;
-    uint32_t id;
+  // An entry is one integer: the distance's bits (a double >= 0 orders as
+  // its bits) above the pair's id, so (distance, leftmost) is a plain
+  // integer comparison.
+  __extension__ typedef unsigned __int128 Key;
+  auto keyOf = [](double d, uint32_t id) {
+    uint64_t u;
+    std::memcpy(&u, &d, sizeof u);
+    return (Key{u} << 32) | id;
   };
+  auto idOf = [](Key k) { return static_cast<uint32_t>(k); };
   const size_t m0 = n - 1;
-  std::vector<Entry> heap(m0);
+  // Children 4i+1..4i+4 share one cache line: the array starts 48 bytes
+  // into a line (16-byte entries), so entry 1 starts a line.
+  std::vector<Key> store(m0 + 8);
+  Key* heap = store.data();
+  while ((reinterpret_cast<uintptr_t>(heap) & 63) != 48) ++heap;
   std::vector<uint32_t> pos(n, kNone);
-  for (uint32_t i = 0; i < m0; ++i) heap[i] = {std::fabs(v[i] - v[i + 1]), i};
+  for (uint32_t i = 0; i < m0; ++i) heap[i] = keyOf(std::fabs(v[i] - v[i + 1]), i);
   size_t m = m0;
-  auto less = [](const Entry& a, const Entry& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); };
+  // Deep sifts are bound by memory: the children's line is fetched
+  // together with the grandchildren's four lines, ahead of the comparisons.
   auto siftDown = [&](size_t i) {
-    const Entry x = heap[i];
+    const Key x = heap[i];
     for (;;) {
       const size_t c0 = 4 * i + 1;
       if (c0 >= m) break;
+      const size_t g0 = 4 * c0 + 1;
+      if (g0 < m) {
+        __builtin_prefetch(heap + g0);
+        __builtin_prefetch(heap + g0 + 4);
+        __builtin_prefetch(heap + g0 + 8);
+        __builtin_prefetch(heap + g0 + 12);
+      }
       size_t best = c0;
       const size_t cend = std::min(c0 + 4, m);
       for (size_t k = c0 + 1; k < cend; ++k)
-        if (less(heap[k], heap[best])) best = k;
-      if (!less(heap[best], x)) break;
+        if (heap[k] < heap[best]) best = k;
+      if (!(heap[best] < x)) break;
       heap[i] = heap[best];
-      pos[heap[i].id] = static_cast<uint32_t>(i);
+      pos[idOf(heap[i])] = static_cast<uint32_t>(i);
       i = best;
     }
     heap[i] = x;
-    pos[x.id] = static_cast<uint32_t>(i);
+    pos[idOf(x)] = static_cast<uint32_t>(i);
   };
   auto siftUp = [&](size_t i) {
-    const Entry x = heap[i];
+    const Key x = heap[i];
     while (i > 0) {
       const size_t parent = (i - 1) / 4;
-      if (!less(x, heap[parent])) break;
+      if (!(x < heap[parent])) break;
       heap[i] = heap[parent];
-      pos[heap[i].id] = static_cast<uint32_t>(i);
+      pos[idOf(heap[i])] = static_cast<uint32_t>(i);
       i = parent;
     }
     heap[i] = x;
-    pos[x.id] = static_cast<uint32_t>(i);
+    pos[idOf(x)] = static_cast<uint32_t>(i);
   };
   auto update = [&](size_t i) {
-    if (i > 0 && less(heap[i], heap[(i - 1) / 4])) siftUp(i);
+    if (i > 0 && heap[i] < heap[(i - 1) / 4]) siftUp(i);
     else siftDown(i);
   };
   auto rekey = [&](uint32_t id, double d) {
     const size_t i = pos[id];
-    heap[i].d = d;
+    heap[i] = keyOf(d, id);
     update(i);
   };
   auto erase = [&](uint32_t id) {
@@ -332,16 +350,16 @@ size_t paperDividingIndexHeap(const std::vector<double>& v) {
     --m;
     if (i == m) return;
     heap[i] = heap[m];
-    pos[heap[i].id] = static_cast<uint32_t>(i);
+    pos[idOf(heap[i])] = static_cast<uint32_t>(i);
     update(i);
   };
-  for (size_t i = 0; i < m; ++i) pos[heap[i].id] = static_cast<uint32_t>(i);
   for (size_t i = m / 4 + 1; i-- > 0;)
     if (i < m) siftDown(i);
+  for (size_t i = 0; i < m; ++i) pos[idOf(heap[i])] = static_cast<uint32_t>(i);
   for (size_t clusters = n; clusters > 2; --clusters) {
-    const uint32_t l = heap[0].id, r = cl.next(l);
+    const uint32_t l = idOf(heap[0]), r = cl.next(l);
     const uint32_t nx = cl.next(r);
-    if (nx < n) erase(r);   // pair (r, nx) becomes pair (l, nx)
+    if (nx < n) erase(r);  // pair (r, nx) becomes pair (l, nx)
     cl.merge(l, r);
     if (nx < n) rekey(l, cl.dist(l, nx));
     else erase(l);
