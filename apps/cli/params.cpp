@@ -48,6 +48,10 @@ void visitParams(P& p, V&& v) {
   v("typing", "merge_factor", "--merge-factor", p.typing.merge_factor, "typing: same-surface merge tolerance, times the fit tolerance");
   v("typing", "absorb_area", "--absorb-area", p.typing.absorb_area, "typing: freeform fragments below this share of the area are absorbed (0 = off)");
   v("typing", "merge", "--typing-merge", p.typing.merge, "typing: merge adjacent regions on the same surface");
+  v("typing", "merge_refit", "--merge-refit", p.typing.merge_refit,
+    "typing: merge adjacent curved regions when one primitive fits their union");
+  v("typing", "merge_refit_max_faces", "--merge-refit-max-faces", p.typing.merge_refit_max_faces,
+    "typing: largest union tried by --merge-refit");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
     "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
   v("typing", "split_min_faces", "--split-min-faces", p.typing.split_min_faces,

@@ -37,6 +37,11 @@ struct TypingParams {
   // absorbed by the neighbour they share the longest boundary with (0 = off).
   double absorb_area = 0.0;
   bool merge = true;  // false: type only, no merging
+  // Adjacent curved (or freeform) regions also merge when one curved
+  // primitive fits their union; unions above merge_refit_max_faces are not
+  // tried (cost).
+  bool merge_refit = false;  // measured: lowers seg_miou on real (0.872 -> 0.835) and synth
+  uint32_t merge_refit_max_faces = 20000;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
   // flat (a chord plane), not part of the curved surface.

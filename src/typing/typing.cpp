@@ -380,19 +380,36 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         if (a == c) continue;
         const int32_t big = area[a] >= area[c] ? a : c, small = big == a ? c : a;
         const Primitive& pb = prim[big];
-        if (pb.type == SurfaceType::Freeform) continue;
         const Primitive& ps = prim[small];
-        if (ps.type != SurfaceType::Freeform && ps.type != pb.type) continue;
-        // The larger side defines the surface and its tolerance.
-        const Sample s = sampleFaces(m, gfaces[small]);
-        const double tol = p.merge_factor * tolerance(p, norm(hi[big] - lo[big]));
-        const FitResult e = evaluateFit(pb, s.pts);
-        if (!(e.max_dev <= tol)) continue;
-        if (pb.type == SurfaceType::Plane && !planeNormalsAgree(m, gfaces[small], pb.axis, p.plane_normal_deg))
-          continue;
-        if (maxFacetSpan(m, gfaces[small], pb) > p.max_facet_span_deg) continue;
-        unite(small, big);
-        changed = true;
+        const bool curved_b = pb.type != SurfaceType::Plane && pb.type != SurfaceType::Freeform;
+        const bool curved_s = ps.type != SurfaceType::Plane && ps.type != SurfaceType::Freeform;
+        // 1. The smaller side lies on the larger side's surface (any type:
+        //    a blend's planar grid quad or a freeform fragment of it).
+        if (pb.type != SurfaceType::Freeform && (ps.type == pb.type || ps.type == SurfaceType::Freeform || curved_b)) {
+          const Sample s = sampleFaces(m, gfaces[small]);
+          const double tol = p.merge_factor * tolerance(p, norm(hi[big] - lo[big]));
+          const FitResult e = evaluateFit(pb, s.pts);
+          if (e.max_dev <= tol &&
+              !(pb.type == SurfaceType::Plane && !planeNormalsAgree(m, gfaces[small], pb.axis, p.plane_normal_deg)) &&
+              maxFacetSpan(m, gfaces[small], pb) <= p.max_facet_span_deg) {
+            unite(small, big);
+            changed = true;
+            continue;
+          }
+        }
+        // 2. Two curved (or freeform) pieces whose union fits one curved
+        //    primitive: rows of a torus found as cones, halves of a cylinder.
+        if (p.merge_refit && (curved_b || pb.type == SurfaceType::Freeform) &&
+            (curved_s || ps.type == SurfaceType::Freeform) && (curved_b || curved_s) &&
+            gfaces[big].size() + gfaces[small].size() <= p.merge_refit_max_faces) {
+          std::vector<uint32_t> uf = gfaces[big];
+          uf.insert(uf.end(), gfaces[small].begin(), gfaces[small].end());
+          const Region u = typeFaces(m, uf, p, curved_b ? pb : ps);
+          if (u.type == SurfaceType::Plane || u.type == SurfaceType::Freeform) continue;
+          unite(small, big);
+          prim[big] = u.fit;
+          changed = true;
+        }
       }
     }
   }
