@@ -6,7 +6,10 @@
 // faces dense), so that §4 is measured on its own; each connected group of
 // dense faces that §4 does not claim is one freeform region.
 //
-// Usage: sparse_quality [--paper] [--verbose] [--seed N] [FOLDER...]
+// With --split the dense mask is the §3 split (splitSparseDense, default
+// rule) instead.
+//
+// Usage: sparse_quality [--paper] [--split] [--verbose] [--seed N] [FOLDER...]
 //   (default folders: real synth genuine under CADSEG_SHARED_DIR/data)
 #include <algorithm>
 #include <chrono>
@@ -22,6 +25,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/io.h"
 #include "cadseg/sparse.h"
+#include "cadseg/split.h"
 #include "cadseg/weld.h"
 
 using namespace cadseg;
@@ -54,12 +58,13 @@ bool analytic(const std::string& t) { return t == "plane" || t == "cylinder" || 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool paper = false, verbose = false;
+  bool paper = false, verbose = false, use_split = false;
   uint64_t seed = 1;
   std::vector<std::string> folders;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--paper")) paper = true;
     else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+    else if (!std::strcmp(argv[i], "--split")) use_split = true;
     else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::stoull(argv[++i]);
     else folders.push_back(argv[i]);
   }
@@ -93,7 +98,9 @@ int main(int argc, char** argv) {
       }
       const Adjacency adj = buildAdjacency(mesh);
       std::vector<uint8_t> dense(F);
-      for (size_t f = 0; f < F; ++f) dense[f] = !analytic(gt.type[f]);
+      if (use_split) dense = splitSparseDense(mesh, adj).dense;
+      else
+        for (size_t f = 0; f < F; ++f) dense[f] = !analytic(gt.type[f]);
       const auto t0 = std::chrono::steady_clock::now();
       const SparseResult r = segmentSparse(mesh, adj, dense, prm);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

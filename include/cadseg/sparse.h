@@ -78,6 +78,13 @@ struct SparseParams {
   // A curved group needs at least this many distinct vertices to be fitted
   // (two triangles, 4 vertices, always fit a cylinder).
   uint32_t min_fit_vertices = 6;
+  // dense_patches: dense faces left after §4.1 form patches of their own
+  //   (same α_p test). They are no Gauss points, but regions grow into them,
+  //   recover_curved chains use them, and one with at least
+  //   dense_plane_min_faces faces is a plane. Makes §4 robust to a split
+  //   that calls planes and cylinders dense.
+  bool dense_patches = true;
+  uint32_t dense_plane_min_faces = 3;
   // merge_coplanar: adjacent plane patches on one plane (vertices within the
   //   tolerance) form one plane region.
   bool merge_coplanar = true;

@@ -148,9 +148,9 @@ std::vector<uint32_t> neighbourhood(const Patches& P, uint32_t s, uint32_t rings
   for (uint32_t r = 0; r < rings && !frontier.empty() && out.size() < max_count; ++r) {
     next.clear();
     for (uint32_t a : frontier) {
-      if (a != s && P.nbrs[a].size() > max_degree) continue;
+      if (a != s && P.nbrs[a].size() > max_degree) continue;  // (dense-seeded patches never enter)
       for (uint32_t b : P.nbrs[a]) {
-        if (mark[b] == stamp) continue;
+        if (b >= P.num_sparse || mark[b] == stamp) continue;
         mark[b] = stamp;
         out.push_back(b);
         next.push_back(b);
@@ -186,7 +186,8 @@ bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho) {
 
 
 std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, const PlaneSink& sink) {
-  const uint32_t N = uint32_t(P.size());
+  // Gauss points: the sparse-seeded patches only.
+  const uint32_t N = uint32_t(P.num_sparse);
   std::vector<GaussPlane> planes;
   std::vector<uint32_t> act(N), pos(N);
   for (uint32_t i = 0; i < N; ++i) act[i] = i, pos[i] = i;
@@ -370,7 +371,8 @@ std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, c
     g.points = pts;
     std::optional<std::vector<uint32_t>> out;
     if (sink) out = sink(g, uint32_t(planes.size()));
-    for (uint32_t q : out ? *out : g.points) deactivate(q), dropSeed(q);
+    for (uint32_t q : out ? *out : g.points)
+      if (q < N) deactivate(q), dropSeed(q);
     planes.push_back(std::move(g));
   }
   return planes;

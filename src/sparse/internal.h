@@ -19,6 +19,9 @@ struct Patches {
   std::vector<double> area;
   std::vector<std::vector<uint32_t>> nbrs;    // adjacent patches, ascending, unique
   size_t size() const { return faces.size(); }
+  // Patches [0, num_sparse) grew from sparse seeds (the paper's units, the
+  // Gauss points); the rest from dense seeds (dense_patches).
+  size_t num_sparse = 0;
 };
 
 Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<uint8_t>& dense,

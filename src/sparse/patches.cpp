@@ -44,8 +44,15 @@ Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<u
     if (ratio > p.needle_ratio) needle_side[f] = int8_t(side);
   }
   std::vector<uint32_t> stack;
+  // Pass 0: sparse seeds (paper). Pass 1 (dense_patches): the dense faces
+  // left, grown among themselves by the same test.
+  for (int pass = 0; pass < 2; ++pass) {
+  if (pass == 1) {
+    P.num_sparse = P.size();
+    if (!p.dense_patches) break;
+  }
   for (uint32_t seed = 0; seed < F; ++seed) {
-    if (dense[seed] || P.patch_of_face[seed] >= 0) continue;
+    if ((pass == 0) == bool(dense[seed]) || P.patch_of_face[seed] >= 0 || norm2(fnormal[seed]) == 0) continue;
     const int32_t id = int32_t(P.faces.size());
     std::vector<uint32_t> members{seed};
     P.patch_of_face[seed] = id;
@@ -74,6 +81,7 @@ Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<u
     P.faces.push_back(std::move(members));
     P.normal.push_back(norm2(n) > 0 ? n : Vec3{0, 0, 1});
     P.area.push_back(area);
+  }
   }
   // Patch adjacency.
   P.nbrs.assign(P.size(), {});

@@ -81,8 +81,11 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
   Typed none;
   // Too few vertices determine nothing (two triangles always fit a cylinder).
   if (pts.size() < prm.min_fit_vertices) return none;
+  const double tol = std::max(prm.fit_abs_tol, 0.1 * prm.fit_rel_tol * diagonalOf(pts));
   const auto cyl = fitCylinder(pts, nrm, g.n);
-  const auto cone = fitCone(pts, nrm, g.n);
+  // With type_by_fit a cylinder within the tolerance needs no cone fit.
+  const bool cyl_fits = prm.type_by_fit && cyl && cyl->rms <= tol;
+  const auto cone = cyl_fits ? std::nullopt : fitCone(pts, nrm, g.n);
   Typed t;
   auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
     t.type = ty;
@@ -97,7 +100,6 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
     }
     return t;
   }
-  const double tol = std::max(prm.fit_abs_tol, 0.1 * prm.fit_rel_tol * diagonalOf(pts));
   const auto pl = fitPlane(pts);
   if (pl && pl->rms <= tol) {
     take(pl, SurfaceType::Plane);
@@ -276,7 +278,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
       ++rem_stamp;
       for (uint32_t q : comp[r]) rem[q] = rem_stamp;
       for (uint32_t seed : order) {
-        if (curved[seed]) continue;
+        if (curved[seed] || rem[seed] != rem_stamp) continue;
         std::vector<uint32_t> set{seed};
         ++seed_stamp;
         seen[seed] = seed_stamp;
@@ -289,7 +291,9 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
           }
         if (set.size() < prm.recover_min_patches) continue;
         std::sort(set.begin(), set.end());
-        tryGroup(set);
+        // A failed seed set's patches seed no more (bounds the fits per chain).
+        if (!tryGroup(set))
+          for (uint32_t q : set) rem[q] = 0;
       }
     }
   }
@@ -301,6 +305,9 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   };
   std::vector<Cand> cands;
   std::vector<uint8_t> is_plane_patch(P.size(), 1);
+  // Dense-seeded patches are planes only when several faces lie on one plane.
+  for (size_t q = P.num_sparse; q < P.size(); ++q)
+    if (P.faces[q].size() < prm.dense_plane_min_faces) is_plane_patch[q] = 0;
   for (const CurvedGroup& g : groups) {
     for (uint32_t q : g.patches) is_plane_patch[q] = 0;
     cands.push_back({g.type, facesOf(g.patches)});

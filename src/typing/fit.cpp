@@ -152,7 +152,7 @@ void subsample(const std::vector<Vec3>& pts, const std::vector<Vec3>& nrm, size_
   }
 }
 
-constexpr size_t kMaxFitPoints = 3000;
+constexpr size_t kMaxFitPoints = 600;  // LM runs on a stride subsample; rms on all points
 
 // Initial axis candidates: hint, normals' Gauss-map plane, else the three
 // principal directions of the points.
@@ -256,6 +256,7 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
     if (!finite(pr) || norm2(pr.axis) == 0 || !(pr.radius > 0)) continue;
     FitResult fr = evaluateFit(pr, pts_in);
     if (!best || fr.rms < best->rms) best = fr;
+    if (best->rms <= 1e-9 * (1.0 + pr.radius)) break;  // exact already
   }
   return best;
 }
@@ -324,6 +325,7 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
     if (!finite(pr) || norm2(pr.axis) == 0) continue;
     FitResult fr = evaluateFit(pr, pts_in);
     if (!best || fr.rms < best->rms) best = fr;
+    if (best->rms <= 1e-9 * (1.0 + r)) break;  // exact already
   }
   return best;
 }
