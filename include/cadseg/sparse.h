@@ -56,6 +56,7 @@ struct SparseParams {
   //   cone_rms_gain times the cylinder's.
   bool type_by_fit = true;
   double cone_rms_gain = 0.5;
+  double min_cone_rho = 0.00175;   // sin 0.1°: circles with |ρ| below are no cone's
   // verify_curved: patches of a curved region farther from its fitted
   //   surface than the tolerance leave it (they become planes).
   bool verify_curved = true;

@@ -85,7 +85,10 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
   const auto cyl = fitCylinder(pts, nrm, g.n);
   // With type_by_fit a cylinder within the tolerance needs no cone fit.
   const bool cyl_fits = prm.type_by_fit && cyl && cyl->rms <= tol;
-  const auto cone = cyl_fits ? std::nullopt : fitCone(pts, nrm, g.n);
+  // A circle through the Gauss sphere's centre (|ρ| below sin 0.1°) is a
+  // cylinder's: no cone fit (the tests on its points' fits decide).
+  const bool through_centre = std::fabs(g.rho) < prm.min_cone_rho;
+  const auto cone = cyl_fits || (prm.type_by_fit && through_centre) ? std::nullopt : fitCone(pts, nrm, g.n);
   Typed t;
   auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
     t.type = ty;
@@ -204,6 +207,8 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
         }
         return true;
       }
+      // Most patches off the surface: no surface with a few strays.
+      if (2 * keep.size() < g.patches.size()) return false;
       g.patches.swap(keep);
     }
     return false;  // still shedding patches after four fits: no clean surface

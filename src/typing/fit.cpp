@@ -152,7 +152,7 @@ void subsample(const std::vector<Vec3>& pts, const std::vector<Vec3>& nrm, size_
   }
 }
 
-constexpr size_t kMaxFitPoints = 600;  // LM runs on a stride subsample; rms on all points
+constexpr size_t kMaxFitPoints = 400;  // LM runs on a stride subsample; rms on all points
 
 // Initial axis candidates: hint, normals' Gauss-map plane, else the three
 // principal directions of the points.

@@ -15,20 +15,20 @@ using namespace cadseg;
 
 namespace {
 
-struct Run {
+struct SparseRun {
   SparseResult r;
   double seconds = 0;
 };
 
 // Dense mask from the ground truth (sphere/torus/freeform dense): §4 alone.
-Run runFixture(const Fixture& fx, const SparseParams& p = {}) {
+SparseRun runFixture(const Fixture& fx, const SparseParams& p = {}) {
   const Mesh m = normalized(fx.mesh);
   const Adjacency adj = buildAdjacency(m);
   std::vector<uint8_t> dense(m.numFaces());
   for (size_t f = 0; f < dense.size(); ++f)
     dense[f] = !(fx.type[f] == SurfaceType::Plane || fx.type[f] == SurfaceType::Cylinder ||
                  fx.type[f] == SurfaceType::Cone);
-  Run out;
+  SparseRun out;
   const auto t0 = std::chrono::steady_clock::now();
   out.r = segmentSparse(m, adj, dense, p);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -71,14 +71,14 @@ size_t count(const SparseResult& r, SurfaceType t) {
 TEST(SparseSynth, PrismAndCylinder) {
   {
     const Fixture fx = prism(8);
-    const Run x = runFixture(fx);
+    const SparseRun x = runFixture(fx);
     EXPECT_EQ(count(x.r, SurfaceType::Plane), 10u);
     EXPECT_EQ(x.r.regions.size(), 10u);
     EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   }
   {
     const Fixture fx = cylinder(20, 40, 256);
-    const Run x = runFixture(fx);
+    const SparseRun x = runFixture(fx);
     EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 1u);
     EXPECT_EQ(x.r.regions.size(), 3u);
     EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
@@ -87,7 +87,7 @@ TEST(SparseSynth, PrismAndCylinder) {
 
 TEST(SparseSynth, ConeFrustumAndSteppedShaft) {
   const Fixture fx = coneFrustum();
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   ASSERT_EQ(count(x.r, SurfaceType::Cone), 1u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   for (const Region& g : x.r.regions)
@@ -95,7 +95,7 @@ TEST(SparseSynth, ConeFrustumAndSteppedShaft) {
       EXPECT_NEAR(g.fit.angle, std::atan2(20.0 - 8.0, 15.0), 0.5 * M_PI / 180);
     }
   const Fixture sh = steppedShaft();
-  const Run y = runFixture(sh);
+  const SparseRun y = runFixture(sh);
   EXPECT_EQ(count(y.r, SurfaceType::Cylinder), 2u);
   EXPECT_DOUBLE_EQ(analyticMiou(sh, y.r.region_of_face), 1.0);
 }
@@ -105,7 +105,7 @@ TEST(SparseSynth, PlateWithCountersinksCounterboresBosses) {
   p.holes_x = 5, p.holes_y = 4;
   p.countersinks = 5, p.counterbores = 4, p.bosses = 3;
   const Fixture fx = plateWithHoles(p);
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   EXPECT_EQ(count(x.r, SurfaceType::Cone), 5u);
   for (const Region& g : x.r.regions)
@@ -117,7 +117,7 @@ TEST(SparseSynth, PlateWithCountersinksCounterboresBosses) {
 
 TEST(SparseSynth, TwinHolesAreTwoCylinders) {
   const Fixture fx = twinHoles();
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 2u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
 }
@@ -126,13 +126,13 @@ TEST(SparseSynth, RotatedPlateIsStillExact) {
   PlateParams p;
   p.countersinks = 4;
   const Fixture fx = transformed(plateWithHoles(p), normalized(Vec3{1, 2, 3}), 0.7, {5, -3, 2});
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
 }
 
 TEST(SparseSynth, ScalePlateThousandHoles) {
   const Fixture fx = plateWithHoles(scalePlateParams());
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 1000u);
   EXPECT_EQ(count(x.r, SurfaceType::Cone), 200u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
@@ -141,7 +141,7 @@ TEST(SparseSynth, ScalePlateThousandHoles) {
 
 TEST(SparseSynth, ThreeHundredAxes) {
   const Fixture fx = radialHoles(300);
-  const Run x = runFixture(fx);
+  const SparseRun x = runFixture(fx);
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 300u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   EXPECT_LT(x.seconds, 1.0);
@@ -151,7 +151,7 @@ TEST(SparseSynth, DeterministicAndSeedIndependent) {
   PlateParams p;
   p.countersinks = 3, p.bosses = 2;
   const Fixture fx = plateWithHoles(p);
-  const Run a = runFixture(fx), b = runFixture(fx);
+  const SparseRun a = runFixture(fx), b = runFixture(fx);
   EXPECT_EQ(a.r.region_of_face, b.r.region_of_face);
   ASSERT_EQ(a.r.regions.size(), b.r.regions.size());
   for (size_t i = 0; i < a.r.regions.size(); ++i) {
