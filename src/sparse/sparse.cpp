@@ -296,9 +296,11 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
           }
         if (set.size() < prm.recover_min_patches) continue;
         std::sort(set.begin(), set.end());
-        // A failed seed set's patches seed no more (bounds the fits per chain).
+        // After a failed seed set, its dense-seeded patches (the bulk of a
+        // blend's chain) seed no more: bounds the fits per chain.
         if (!tryGroup(set))
-          for (uint32_t q : set) rem[q] = 0;
+          for (uint32_t q : set)
+            if (q >= P.num_sparse || q == seed) rem[q] = 0;
       }
     }
   }
