@@ -282,6 +282,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
       std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return P.area[a] > P.area[b]; });
       ++rem_stamp;
       for (uint32_t q : comp[r]) rem[q] = rem_stamp;
+      size_t failed = 0;
       for (uint32_t seed : order) {
         if (curved[seed] || rem[seed] != rem_stamp) continue;
         std::vector<uint32_t> set{seed};
@@ -297,10 +298,13 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
         if (set.size() < prm.recover_min_patches) continue;
         std::sort(set.begin(), set.end());
         // After a failed seed set, its dense-seeded patches (the bulk of a
-        // blend's chain) seed no more: bounds the fits per chain.
-        if (!tryGroup(set))
+        // blend's chain) seed no more; failed attempts per chain are capped
+        // at max(32, chain size / 4). Both bound the fits.
+        if (!tryGroup(set)) {
           for (uint32_t q : set)
             if (q >= P.num_sparse || q == seed) rem[q] = 0;
+          if (++failed > std::max<size_t>(32, comp[r].size() / 4)) break;
+        }
       }
     }
   }

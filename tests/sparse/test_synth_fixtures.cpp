@@ -3,7 +3,7 @@
 // way score.py's seg_miou counts), cone half-angles, scale and determinism.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 
@@ -29,9 +29,15 @@ SparseRun runFixture(const Fixture& fx, const SparseParams& p = {}) {
     dense[f] = !(fx.type[f] == SurfaceType::Plane || fx.type[f] == SurfaceType::Cylinder ||
                  fx.type[f] == SurfaceType::Cone);
   SparseRun out;
-  const auto t0 = std::chrono::steady_clock::now();
+  // Thread CPU time: the build machine is shared, wall time is not ours.
+  auto cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  };
+  const double t0 = cpu();
   out.r = segmentSparse(m, adj, dense, p);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = cpu() - t0;
   return out;
 }
 
