@@ -70,13 +70,8 @@ int main(int argc, char** argv) {
   }
   if (folders.empty())
     for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
-  SparseParams prm;
+  SparseParams prm = paper ? paperSparseParams() : SparseParams{};
   prm.seed = seed;
-  if (paper) {
-    prm.local_rings = 0;
-    prm.type_by_fit = prm.verify_curved = prm.merge_coplanar = prm.grow_regions = prm.release_unclaimed =
-        prm.refine_plane = false;
-  }
   for (const std::string& folder : folders) {
     std::vector<fs::path> stls;
     if (!fs::is_directory(folder)) continue;

@@ -100,6 +100,18 @@ struct SparseParams {
   double fit_rel_tol = 1e-3;
 };
 
+// The paper's §4 alone: every cadseg addition off (uniform triples, |ρ|
+// typing, all circle points leave the sampling, no fits checks, no
+// coplanar merging, growing, recovery or dense-seeded patches).
+inline SparseParams paperSparseParams() {
+  SparseParams p;
+  p.local_rings = 0;
+  p.refine_plane = false;
+  p.type_by_fit = p.verify_curved = p.merge_coplanar = p.grow_regions = false;
+  p.release_unclaimed = p.recover_curved = p.dense_patches = false;
+  return p;
+}
+
 struct SparseResult {
   // Per face: index into regions, or -1 (dense face not claimed, or a sparse
   // face in no region: see unassigned_sparse).

@@ -2,11 +2,24 @@
 // on the Gauss sphere by the randomized Hough transform (§4.2, hough.cpp),
 // patch merging (§4.3, merge.cpp), then the regions with least-squares fits.
 //
-// Beyond the paper (flags in SparseParams, all on by default):
+// Beyond the paper (flags in SparseParams, all on by default;
+// paperSparseParams() turns them off), each measured with
+// bench/sparse_quality:
+//  - hough.cpp: burst sampling near a seed patch, focused repeats, least-
+//    squares refinement of an accepted plane (refine_plane);
+//  - release_unclaimed: a circle's points leave the sampling only when it
+//    claimed them (great circles cross every other circle);
 //  - type_by_fit: each curved group is typed by 3-D fits (plane, then
 //    cylinder, then cone when it fits clearly better), which keeps cones of
-//    half-angle under 2° (|ρ| within the great-circle band) cones;
-//  - verify_curved: patches off the fitted surface leave the curved region;
+//    half-angle under 2° (|ρ| within the great-circle band) cones; a group
+//    needs min_fit_vertices vertices and an axis within axis_agree_deg of
+//    its circle's normal;
+//  - verify_curved: patches off the fitted surface leave the curved region,
+//    adjacent patches on it join (grow_regions);
+//  - recover_curved: chains of patches the transform left as planes are
+//    fitted (whole, else grown from seeds) and kept when curved;
+//  - dense_patches: dense faces form patches of their own (not Gauss
+//    points) that regions and recovery can use, and planes when large;
 //  - merge_coplanar: adjacent plane patches on one plane become one region;
 //  - grow_regions: faces in no region join an adjacent region they lie on.
 #include <algorithm>

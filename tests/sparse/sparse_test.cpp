@@ -116,9 +116,7 @@ TEST(Sparse, DeterministicAndSeedIndependent) {
 
 TEST(Sparse, PaperModeStillSegmentsPlate) {
   // The paper's algorithm alone (uniform sampling, |ρ| typing, no extras).
-  SparseParams p;
-  p.local_rings = 0;
-  p.type_by_fit = p.verify_curved = p.merge_coplanar = p.grow_regions = false;
+  const SparseParams p = paperSparseParams();
   const Builder B = holePlate(3, 2, 0.3, 24, 0.5);
   const SparseResult r = run(B, p);
   EXPECT_EQ(countType(r, SurfaceType::Cylinder), 6u);
