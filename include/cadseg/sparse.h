@@ -89,6 +89,7 @@ struct SparseParams {
   // merge_coplanar: adjacent plane patches on one plane (vertices within the
   //   tolerance) form one plane region.
   bool merge_coplanar = true;
+  double coplanar_angle_deg = 10.0;  // and normals within this
   // grow_regions: faces in no region (dense, unclaimed) adjacent to a region
   //   join it when their vertices lie on its surface and their normal agrees
   //   within grow_angle_deg.

@@ -131,7 +131,14 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
 double relativeDeviation(Ctx& c, const std::vector<uint32_t>& faces, const Primitive& prim) {
   std::vector<Vec3> pts, nrm;
   regionPoints(c, faces, pts, nrm);
-  const double tol = std::max(c.prm.fit_abs_tol, c.prm.fit_rel_tol * diagonalOf(pts));
+  // Size: the patch's diagonal, but at most the local radius of a curved
+  // surface (a long facet must not loosen the test across the surface).
+  double size = diagonalOf(pts);
+  if (!pts.empty() && (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone)) {
+    const Vec3 v = pts[0] - prim.point;
+    size = std::min(size, norm(v - prim.axis * dot(v, prim.axis)));
+  }
+  const double tol = std::max(c.prm.fit_abs_tol, c.prm.fit_rel_tol * size);
   double dev = 0;
   for (const Vec3& p : pts) dev = std::max(dev, distanceTo(prim, p));
   return dev / tol;
@@ -340,6 +347,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   // Plane regions: every patch in no curved region; coplanar neighbours joined.
   {
     DSU dsu(P.size());
+    const double cos_coplanar = std::cos(prm.coplanar_angle_deg * M_PI / 180.0);
     if (prm.merge_coplanar) {
       std::vector<FitResult> pf(P.size());
       std::vector<uint8_t> has(P.size(), 0);
@@ -362,7 +370,9 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
           if (b <= a || !has[b]) continue;
           const bool a_big = P.area[a] >= P.area[b];
           const uint32_t big = a_big ? a : b, small = a_big ? b : a;
-          if (dot(P.normal[a], P.normal[b]) < 0) continue;
+          // Normals too: a thin strip across the plane (a tiny step or a
+          // narrow fillet) has its vertices near the plane as well.
+          if (dot(P.normal[a], P.normal[b]) < cos_coplanar) continue;
           if (relativeDeviation(ctx, P.faces[small], pf[big].prim) <= 1.0) dsu.unite(a, b);
         }
       }
