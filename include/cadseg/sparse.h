@@ -82,7 +82,8 @@ struct SparseParams {
   // dense_patches: dense faces left after §4.1 form patches of their own
   //   (same α_p test). They are no Gauss points, but regions grow into them,
   //   recover_curved chains use them, and one with at least
-  //   dense_plane_min_faces faces is a plane. Makes §4 robust to a split
+  //   dense_plane_min_faces faces, or with only sharp edges (α_angle or
+  //   more) to its neighbours, is a plane. Makes §4 robust to a split
   //   that calls planes and cylinders dense.
   bool dense_patches = true;
   uint32_t dense_plane_min_faces = 3;

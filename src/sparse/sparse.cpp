@@ -336,9 +336,18 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   };
   std::vector<Cand> cands;
   std::vector<uint8_t> is_plane_patch(P.size(), 1);
-  // Dense-seeded patches are planes only when several faces lie on one plane.
-  for (size_t q = P.num_sparse; q < P.size(); ++q)
-    if (P.faces[q].size() < prm.dense_plane_min_faces) is_plane_patch[q] = 0;
+  // Dense-seeded patches are planes when several faces lie on one plane, or
+  // when sharp edges (angles of α_angle or more) surround them (a small
+  // flat face, not a facet of a blend).
+  {
+    const double cos_angle = std::cos(prm.alpha_angle_deg * M_PI / 180.0);
+    for (size_t q = P.num_sparse; q < P.size(); ++q) {
+      if (P.faces[q].size() >= prm.dense_plane_min_faces) continue;
+      const bool smooth = std::any_of(P.nbrs[q].begin(), P.nbrs[q].end(),
+                                      [&](uint32_t b) { return dot(P.normal[q], P.normal[b]) > cos_angle; });
+      if (smooth || P.nbrs[q].empty()) is_plane_patch[q] = 0;
+    }
+  }
   for (const CurvedGroup& g : groups) {
     for (uint32_t q : g.patches) is_plane_patch[q] = 0;
     cands.push_back({g.type, facesOf(g.patches)});
