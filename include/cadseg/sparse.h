@@ -56,6 +56,7 @@ struct SparseParams {
   //   cone_rms_gain times the cylinder's.
   bool type_by_fit = true;
   double cone_rms_gain = 0.5;
+  double min_cone_rho = 0.00175;   // sin 0.1°: circles with |ρ| below are no cone's
   // verify_curved: patches of a curved region farther from its fitted
   //   surface than the tolerance leave it (they become planes).
   bool verify_curved = true;
@@ -78,9 +79,18 @@ struct SparseParams {
   // A curved group needs at least this many distinct vertices to be fitted
   // (two triangles, 4 vertices, always fit a cylinder).
   uint32_t min_fit_vertices = 6;
+  // dense_patches: dense faces left after §4.1 form patches of their own
+  //   (same α_p test). They are no Gauss points, but regions grow into them,
+  //   recover_curved chains use them, and one with at least
+  //   dense_plane_min_faces faces, or with only sharp edges (α_angle or
+  //   more) to its neighbours, is a plane. Makes §4 robust to a split
+  //   that calls planes and cylinders dense.
+  bool dense_patches = true;
+  uint32_t dense_plane_min_faces = 3;
   // merge_coplanar: adjacent plane patches on one plane (vertices within the
   //   tolerance) form one plane region.
   bool merge_coplanar = true;
+  double coplanar_angle_deg = 10.0;  // and normals within this
   // grow_regions: faces in no region (dense, unclaimed) adjacent to a region
   //   join it when their vertices lie on its surface and their normal agrees
   //   within grow_angle_deg.
@@ -91,6 +101,18 @@ struct SparseParams {
   double fit_abs_tol = 2e-6;
   double fit_rel_tol = 1e-3;
 };
+
+// The paper's §4 alone: every cadseg addition off (uniform triples, |ρ|
+// typing, all circle points leave the sampling, no fits checks, no
+// coplanar merging, growing, recovery or dense-seeded patches).
+inline SparseParams paperSparseParams() {
+  SparseParams p;
+  p.local_rings = 0;
+  p.refine_plane = false;
+  p.type_by_fit = p.verify_curved = p.merge_coplanar = p.grow_regions = false;
+  p.release_unclaimed = p.recover_curved = p.dense_patches = false;
+  return p;
+}
 
 struct SparseResult {
   // Per face: index into regions, or -1 (dense face not claimed, or a sparse

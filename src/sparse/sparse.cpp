@@ -2,11 +2,24 @@
 // on the Gauss sphere by the randomized Hough transform (§4.2, hough.cpp),
 // patch merging (§4.3, merge.cpp), then the regions with least-squares fits.
 //
-// Beyond the paper (flags in SparseParams, all on by default):
+// Beyond the paper (flags in SparseParams, all on by default;
+// paperSparseParams() turns them off), each measured with
+// bench/sparse_quality:
+//  - hough.cpp: burst sampling near a seed patch, focused repeats, least-
+//    squares refinement of an accepted plane (refine_plane);
+//  - release_unclaimed: a circle's points leave the sampling only when it
+//    claimed them (great circles cross every other circle);
 //  - type_by_fit: each curved group is typed by 3-D fits (plane, then
 //    cylinder, then cone when it fits clearly better), which keeps cones of
-//    half-angle under 2° (|ρ| within the great-circle band) cones;
-//  - verify_curved: patches off the fitted surface leave the curved region;
+//    half-angle under 2° (|ρ| within the great-circle band) cones; a group
+//    needs min_fit_vertices vertices and an axis within axis_agree_deg of
+//    its circle's normal;
+//  - verify_curved: patches off the fitted surface leave the curved region,
+//    adjacent patches on it join (grow_regions);
+//  - recover_curved: chains of patches the transform left as planes are
+//    fitted (whole, else grown from seeds) and kept when curved;
+//  - dense_patches: dense faces form patches of their own (not Gauss
+//    points) that regions and recovery can use, and planes when large;
 //  - merge_coplanar: adjacent plane patches on one plane become one region;
 //  - grow_regions: faces in no region join an adjacent region they lie on.
 #include <algorithm>
@@ -81,8 +94,14 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
   Typed none;
   // Too few vertices determine nothing (two triangles always fit a cylinder).
   if (pts.size() < prm.min_fit_vertices) return none;
+  const double tol = std::max(prm.fit_abs_tol, 0.1 * prm.fit_rel_tol * diagonalOf(pts));
   const auto cyl = fitCylinder(pts, nrm, g.n);
-  const auto cone = fitCone(pts, nrm, g.n);
+  // With type_by_fit a cylinder within the tolerance needs no cone fit.
+  const bool cyl_fits = prm.type_by_fit && cyl && cyl->rms <= tol;
+  // A circle through the Gauss sphere's centre (|ρ| below sin 0.1°) is a
+  // cylinder's: no cone fit (the tests on its points' fits decide).
+  const bool through_centre = std::fabs(g.rho) < prm.min_cone_rho;
+  const auto cone = cyl_fits || (prm.type_by_fit && through_centre) ? std::nullopt : fitCone(pts, nrm, g.n);
   Typed t;
   auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
     t.type = ty;
@@ -97,7 +116,6 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
     }
     return t;
   }
-  const double tol = std::max(prm.fit_abs_tol, 0.1 * prm.fit_rel_tol * diagonalOf(pts));
   const auto pl = fitPlane(pts);
   if (pl && pl->rms <= tol) {
     take(pl, SurfaceType::Plane);
@@ -113,7 +131,14 @@ Typed typeCurved(Ctx& c, const std::vector<uint32_t>& faces, const GaussPlane& g
 double relativeDeviation(Ctx& c, const std::vector<uint32_t>& faces, const Primitive& prim) {
   std::vector<Vec3> pts, nrm;
   regionPoints(c, faces, pts, nrm);
-  const double tol = std::max(c.prm.fit_abs_tol, c.prm.fit_rel_tol * diagonalOf(pts));
+  // Size: the patch's diagonal, but at most the local radius of a curved
+  // surface (a long facet must not loosen the test across the surface).
+  double size = diagonalOf(pts);
+  if (!pts.empty() && (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone)) {
+    const Vec3 v = pts[0] - prim.point;
+    size = std::min(size, norm(v - prim.axis * dot(v, prim.axis)));
+  }
+  const double tol = std::max(c.prm.fit_abs_tol, c.prm.fit_rel_tol * size);
   double dev = 0;
   for (const Vec3& p : pts) dev = std::max(dev, distanceTo(prim, p));
   return dev / tol;
@@ -202,6 +227,8 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
         }
         return true;
       }
+      // Most patches off the surface: no surface with a few strays.
+      if (2 * keep.size() < g.patches.size()) return false;
       g.patches.swap(keep);
     }
     return false;  // still shedding patches after four fits: no clean surface
@@ -275,8 +302,9 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
       std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return P.area[a] > P.area[b]; });
       ++rem_stamp;
       for (uint32_t q : comp[r]) rem[q] = rem_stamp;
+      size_t failed = 0;
       for (uint32_t seed : order) {
-        if (curved[seed]) continue;
+        if (curved[seed] || rem[seed] != rem_stamp) continue;
         std::vector<uint32_t> set{seed};
         ++seed_stamp;
         seen[seed] = seed_stamp;
@@ -289,7 +317,14 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
           }
         if (set.size() < prm.recover_min_patches) continue;
         std::sort(set.begin(), set.end());
-        tryGroup(set);
+        // After a failed seed set, its dense-seeded patches (the bulk of a
+        // blend's chain) seed no more; failed attempts per chain are capped
+        // at max(32, chain size / 4). Both bound the fits.
+        if (!tryGroup(set)) {
+          for (uint32_t q : set)
+            if (q >= P.num_sparse || q == seed) rem[q] = 0;
+          if (++failed > std::max<size_t>(32, comp[r].size() / 4)) break;
+        }
       }
     }
   }
@@ -301,6 +336,18 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   };
   std::vector<Cand> cands;
   std::vector<uint8_t> is_plane_patch(P.size(), 1);
+  // Dense-seeded patches are planes when several faces lie on one plane, or
+  // when sharp edges (angles of α_angle or more) surround them (a small
+  // flat face, not a facet of a blend).
+  {
+    const double cos_angle = std::cos(prm.alpha_angle_deg * M_PI / 180.0);
+    for (size_t q = P.num_sparse; q < P.size(); ++q) {
+      if (P.faces[q].size() >= prm.dense_plane_min_faces) continue;
+      const bool smooth = std::any_of(P.nbrs[q].begin(), P.nbrs[q].end(),
+                                      [&](uint32_t b) { return dot(P.normal[q], P.normal[b]) > cos_angle; });
+      if (smooth || P.nbrs[q].empty()) is_plane_patch[q] = 0;
+    }
+  }
   for (const CurvedGroup& g : groups) {
     for (uint32_t q : g.patches) is_plane_patch[q] = 0;
     cands.push_back({g.type, facesOf(g.patches)});
@@ -309,6 +356,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
   // Plane regions: every patch in no curved region; coplanar neighbours joined.
   {
     DSU dsu(P.size());
+    const double cos_coplanar = std::cos(prm.coplanar_angle_deg * M_PI / 180.0);
     if (prm.merge_coplanar) {
       std::vector<FitResult> pf(P.size());
       std::vector<uint8_t> has(P.size(), 0);
@@ -331,7 +379,9 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
           if (b <= a || !has[b]) continue;
           const bool a_big = P.area[a] >= P.area[b];
           const uint32_t big = a_big ? a : b, small = a_big ? b : a;
-          if (dot(P.normal[a], P.normal[b]) < 0) continue;
+          // Normals too: a thin strip across the plane (a tiny step or a
+          // narrow fillet) has its vertices near the plane as well.
+          if (dot(P.normal[a], P.normal[b]) < cos_coplanar) continue;
           if (relativeDeviation(ctx, P.faces[small], pf[big].prim) <= 1.0) dsu.unite(a, b);
         }
       }
