@@ -119,6 +119,23 @@ int main(int argc, char** argv) {
         const double iou = a / (seg_area[k.first] + reg_area[k.second] - a);
         best[k.first] = std::max(best[k.first], iou);
       }
+      if (std::getenv("DQ_SEGMENTS")) {
+        std::map<int64_t, size_t> seg_tris;
+        std::map<int32_t, size_t> reg_tris;
+        for (size_t f = 0; f < gid.size(); ++f) {
+          if (dense[f]) seg_tris[gid[f]]++;
+          reg_tris[r.region_of_face[f]]++;
+        }
+        for (const auto& [sg, a] : seg_area) {
+          double b = 0; int32_t br = -1; double ba = 0;
+          for (const auto& [k, ia] : inter)
+            if (k.first == sg) { const double iou = ia / (a + reg_area[k.second] - ia); if (iou > b) { b = iou; br = k.second; ba = ia; } }
+          if (b < 0.6)
+            std::printf("    seg %4lld %-8s tris %5zu  best IoU %.3f  region %d tris %zu  covers %.2f of seg, %.2f of region\n",
+                        (long long)sg, seg_type[sg].c_str(), seg_tris[sg], b, br, br >= 0 ? reg_tris[br] : 0, ba / a,
+                        br >= 0 ? ba / reg_area[br] : 0.0);
+        }
+      }
       double m_iou = 0;
       for (const auto& [s, a] : seg_area) {
         const double b = best.count(s) ? best[s] : 0.0;

@@ -10,8 +10,14 @@
 namespace cadseg {
 
 struct CurvatureParams {
-  double beta_r = 2.0;       // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
-  int refine_depth = 3;      // times the 80 spherical triangles crossing the surface are refined
+  double beta_r = 1.25;      // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
+  // Beyond the paper (see src/dense/curvature.cpp): A_in is integrated
+  // exactly, so the paper's sphere subdivision (80 triangles refined three
+  // times) has no parameter here. The faceted mesh puts a face's centroid
+  // below the smooth surface, which biases H low by a few per cent at
+  // β_r <= 1.5; lift_centroid evaluates a second time at the centroid
+  // lifted onto the smooth surface estimated from the first value.
+  bool lift_centroid = true;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 
@@ -41,6 +47,11 @@ struct MeanShiftParams {
   // between surfaces. Must stay above the exporters' angular deflection
   // (OCCT default 0.5 rad ≈ 29°). 180 = the paper's plain connectivity.
   double crease_angle_deg = 40.0;
+  // Beyond the paper (segmentDense only): regions are cut at necks that
+  // vanish after neck_erosion rounds of erosion, when at least two cores of
+  // neck_min_core faces remain (src/dense/merge.cpp). 0 = off.
+  int neck_erosion = 1;
+  size_t neck_min_core = 10;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 

@@ -39,6 +39,8 @@ namespace cadseg {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Largest centroid lift, as a fraction of r (keeps crease faces sane).
+constexpr double kMaxLift = 0.1;
 
 enum class Kind : uint8_t { Vertex, Entry, Exit };
 
@@ -167,14 +169,41 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       const double r = params.beta_r * lr;
       if (!(r > 0)) continue;
       const Vec3 P = faceCentroid(scaled, f);
+      const Vec3& nf = normal[f];
+      // Query once with room for the lifted point (|δ| <= kMaxLift · r).
       local.clear();
-      bvh.queryBall(P, r, local);
+      bvh.queryBall(P, r * (1 + kMaxLift), local);
       double omega = 0;
       for (uint32_t t : local) {
         // P lies in its own face's plane (flux 0); zero-area faces have no normal.
         if (t == f || normal[t] == Vec3{}) continue;
         omega += dense::clippedSolidAngle(scaled.corner(t, 0) - P, scaled.corner(t, 1) - P,
                                           scaled.corner(t, 2) - P, normal[t], r);
+      }
+      if (params.lift_centroid && !(nf == Vec3{})) {
+        // Second pass at P' = P + δ n. A smooth surface of mean curvature H₀
+        // through the corners lies ½ H₀ · mean |v_i − P|² above the centroid,
+        // but the faceted surface around P is itself below the smooth one:
+        // averaged over a face its depth is ¾ of the centroid's (for a
+        // quadratic surface: mean |x|² over the face = ¼ of the corners'
+        // mean), so the centroid sits ¼ of that below the mesh's mean
+        // surface — δ = ⅛ H₀ · mean |v_i − P|² (measured: removes the bias
+        // on spheres, cylinders and tori at every β_r, tests/dense).
+        double m2 = 0;
+        for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
+        const double h0 = omega / (kPi * r);
+        const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -kMaxLift * r, kMaxLift * r);
+        if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
+          const Vec3 Q = P + nf * delta;
+          double om = 0;
+          for (uint32_t t : local) {
+            if (normal[t] == Vec3{}) continue;
+            om += dense::clippedSolidAngle(scaled.corner(t, 0) - Q, scaled.corner(t, 1) - Q,
+                                           scaled.corner(t, 2) - Q, normal[t], r);
+          }
+          // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
+          omega = om + (delta < 0 ? -2.0 * kPi : 2.0 * kPi);
+        }
       }
       const double h = omega / (kPi * r);
       H[i] = std::isfinite(h) ? h : 0.0;

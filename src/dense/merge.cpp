@@ -10,6 +10,7 @@
 // closest pair first, means updated after each merge.
 #include "dense/merge.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -85,6 +86,82 @@ size_t mergeSimilarRegions(const Mesh& mesh, const Adjacency& adj, const std::ve
     const int32_t root = find(region[f]);
     if (relabel[root] < 0) relabel[root] = next++;
     region[f] = relabel[root];
+  }
+  return static_cast<size_t>(next);
+}
+
+}  // namespace cadseg::dense
+
+namespace cadseg::dense {
+
+// Why: one blend strip meets the next through the transition faces of a
+// corner patch, whose mean curvature (the small sphere sees both surfaces)
+// can fall on the strip's side of the mean shift; those faces then bridge
+// all strips of a filleted box into one region. The bridges are a face or
+// two wide, so eroding the region separates the true surfaces.
+size_t splitNecks(const Mesh& mesh, const Adjacency& adj, int erosion, size_t min_core, std::vector<int32_t>& region) {
+  const size_t F = mesh.numFaces();
+  int32_t n = 0;
+  for (int32_t r : region) n = std::max(n, r + 1);
+  if (n == 0 || erosion < 1) return static_cast<size_t>(n);
+  std::vector<uint8_t> alive(F), next_alive(F);
+  for (size_t f = 0; f < F; ++f) alive[f] = region[f] >= 0;
+  for (int round = 0; round < erosion; ++round) {
+    for (size_t f = 0; f < F; ++f) {
+      if (!alive[f]) { next_alive[f] = 0; continue; }
+      int same = 0;
+      bool ok = true;
+      adj.forEachNeighbour(static_cast<uint32_t>(f), [&](uint32_t g, uint32_t, uint32_t) {
+        if (region[g] == region[f] && alive[g]) ++same; else ok = false;
+      });
+      next_alive[f] = ok && same >= 3;
+    }
+    alive.swap(next_alive);
+  }
+  std::vector<int32_t> key(F, -1), core;
+  for (size_t f = 0; f < F; ++f)
+    if (alive[f]) key[f] = region[f];
+  const uint32_t ncore = labelComponents(mesh, adj, key, core);
+  std::vector<size_t> core_size(ncore, 0);
+  for (size_t f = 0; f < F; ++f)
+    if (core[f] >= 0) core_size[core[f]]++;
+  // Big cores per region.
+  std::vector<int32_t> big_count(n, 0);
+  std::vector<uint8_t> big(ncore, 0);
+  for (size_t f = 0; f < F; ++f) {
+    const int32_t c = core[f];
+    if (c >= 0 && !big[c] && core_size[c] >= min_core) { big[c] = 1; big_count[region[f]]++; }
+  }
+  // Multi-source BFS inside each region that has two or more big cores.
+  std::vector<int32_t> owner(F, -1);
+  std::vector<uint32_t> frontier, next_frontier;
+  for (size_t f = 0; f < F; ++f)
+    if (region[f] >= 0 && big_count[region[f]] >= 2 && core[f] >= 0 && big[core[f]]) {
+      owner[f] = core[f];
+      frontier.push_back(static_cast<uint32_t>(f));
+    }
+  if (frontier.empty()) return static_cast<size_t>(n);
+  while (!frontier.empty()) {
+    next_frontier.clear();
+    for (uint32_t f : frontier)
+      adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+        if (region[g] != region[f] || (owner[g] >= 0 && owner[g] <= owner[f])) return;
+        if (owner[g] < 0) next_frontier.push_back(g);
+        owner[g] = owner[f];  // lower core wins ties within a round
+      });
+    std::sort(next_frontier.begin(), next_frontier.end());
+    next_frontier.erase(std::unique(next_frontier.begin(), next_frontier.end()), next_frontier.end());
+    frontier.swap(next_frontier);
+  }
+  // New labels: (region, owner) pairs, numbered by first face.
+  std::map<std::pair<int32_t, int32_t>, int32_t> relabel;
+  int32_t next = 0;
+  for (size_t f = 0; f < F; ++f) {
+    if (region[f] < 0) continue;
+    const auto k = std::make_pair(region[f], big_count[region[f]] >= 2 ? owner[f] : -1);
+    auto [it, fresh] = relabel.try_emplace(k, next);
+    if (fresh) ++next;
+    region[f] = it->second;
   }
   return static_cast<size_t>(next);
 }

@@ -18,3 +18,15 @@ size_t mergeSimilarRegions(const Mesh& mesh, const Adjacency& adj, const std::ve
                            const std::vector<double>& tol, std::vector<int32_t>& region);
 
 }  // namespace cadseg::dense
+
+namespace cadseg::dense {
+
+// Beyond the paper: cuts regions at thin necks. A region's faces are eroded
+// `erosion` times (a face survives when all its edge neighbours are in the
+// region and survived the previous round); when two or more connected cores
+// of at least min_core faces remain, every face of the region goes to the
+// core nearest to it (multi-source breadth-first search over the region,
+// ties to the lower core). Regions renumbered by first face. Deterministic.
+size_t splitNecks(const Mesh& mesh, const Adjacency& adj, int erosion, size_t min_core, std::vector<int32_t>& region);
+
+}  // namespace cadseg::dense

@@ -101,6 +101,8 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
   if (mparams.merge_curvature > 0 && res.num_regions > 1)
     res.num_regions = dense::mergeSimilarRegions(scaled, adj, res.curvature, faceAreas(scaled), group, tol,
                                                  res.region_of_face);
+  if (mparams.neck_erosion > 0 && res.num_regions > 0)
+    res.num_regions = dense::splitNecks(scaled, adj, mparams.neck_erosion, mparams.neck_min_core, res.region_of_face);
   const auto t2 = Clock::now();
   res.seconds_curvature = std::chrono::duration<double>(t1 - t0).count();
   res.seconds_meanshift = std::chrono::duration<double>(t2 - t1).count();
