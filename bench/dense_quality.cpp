@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   if (folders.empty())
     for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
 
-  double total_seconds = 0;
+  double total_seconds = 0, total_curv = 0, total_ms = 0;
   size_t total_dense = 0;
   for (const auto& folder : folders) {
     if (!fs::is_directory(folder)) { std::printf("%s: missing\n", folder.c_str()); continue; }
@@ -101,6 +101,8 @@ int main(int argc, char** argv) {
       }
       total_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       total_dense += nd;
+      total_curv += r.seconds_curvature;
+      total_ms += r.seconds_meanshift;
       const std::vector<double> area = faceAreas(mesh);
       // Areas of GT segments, predicted regions and their intersections.
       std::map<int64_t, double> seg_area;
@@ -158,5 +160,7 @@ int main(int argc, char** argv) {
   }
   std::printf("dense faces %zu in %.2f s (%.0f faces/s)\n", total_dense, total_seconds,
               total_seconds > 0 ? total_dense / total_seconds : 0.0);
+  std::printf("  curvature %.2f s (%.0f faces/s), mean shift and the rest %.2f s (%.0f faces/s)\n", total_curv,
+              total_curv > 0 ? total_dense / total_curv : 0.0, total_ms, total_ms > 0 ? total_dense / total_ms : 0.0);
   return 0;
 }
