@@ -9,11 +9,18 @@
 
 namespace cadseg {
 
+enum class CurvatureMethod {
+  Exact,        // cadseg's default: A_in integrated exactly (src/dense/curvature.cpp)
+  PaperSphere,  // the paper's: 80 spherical triangles, crossing ones refined (curvature_paper.cpp)
+};
+
 struct CurvatureParams {
   double beta_r = 1.25;      // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
-  // Beyond the paper (see src/dense/curvature.cpp): A_in is integrated
-  // exactly, so the paper's sphere subdivision (80 triangles refined three
-  // times) has no parameter here. The faceted mesh puts a face's centroid
+  CurvatureMethod method = CurvatureMethod::Exact;
+  // PaperSphere only: times the spherical triangles crossing the surface are
+  // refined (paper 3); the finest ones count by their inside fraction.
+  int refine_depth = 3;
+  // Beyond the paper (see src/dense/curvature.cpp): the faceted mesh puts a face's centroid
   // below the smooth surface, which biases H low by a few per cent at
   // β_r <= 1.5; lift_centroid evaluates a second time at the centroid
   // lifted onto the smooth surface estimated from the first value.

@@ -33,6 +33,7 @@
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
 #include "dense/bvh.h"
+#include "dense/curvature_paper.h"
 
 namespace cadseg {
 
@@ -127,7 +128,6 @@ double clippedSolidAngle(const Vec3& A, const Vec3& B, const Vec3& C, const Vec3
 
 std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
                                   const std::vector<int32_t>& group, const CurvatureParams& params) {
-  (void)adj;
   const size_t F = scaled.numFaces();
   if (group.size() != F) throw Error("meanCurvature: group must have one entry per face of the mesh");
   if (!(params.beta_r > 0) || !std::isfinite(params.beta_r))
@@ -158,6 +158,10 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   if (faces.empty()) return H;
   const dense::TriangleBvh bvh(scaled);
   std::vector<Vec3> normal = faceNormals(scaled);
+  const bool paper = params.method == CurvatureMethod::PaperSphere;
+  if (paper && (params.refine_depth < 0 || params.refine_depth > 8))
+    throw Error("meanCurvature: refine_depth must be between 0 and 8 (paper: 3)");
+  const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, normal) : dense::PseudoNormals{};
 
   auto work = [&](const tbb::blocked_range<size_t>& range) {
     std::vector<uint32_t> local;
@@ -170,6 +174,16 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       if (!(r > 0)) continue;
       const Vec3 P = faceCentroid(scaled, f);
       const Vec3& nf = normal[f];
+      if (paper) {
+        // Nearest-triangle inside test needs the triangles within reach of
+        // the sphere points: a ball of 2r around P.
+        local.clear();
+        bvh.queryBall(P, 2 * r, local);
+        const double om = dense::paperSphereOmega(scaled, normal, pn, local, P, r, params.refine_depth);
+        const double hp = om / (kPi * r);
+        H[i] = std::isfinite(hp) ? hp : 0.0;
+        continue;
+      }
       // Query once with room for the lifted point (|δ| <= kMaxLift · r).
       local.clear();
       bvh.queryBall(P, r * (1 + kMaxLift), local);

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 
+#include "cadseg/adjacency.h"
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
 #include "dense/dense_fixtures.h"
@@ -149,4 +150,26 @@ TEST(DenseCurvature, RejectsBadInput) {
   EXPECT_THROW(meanCurvature(m, Adjacency{}, {0}, group, cp), Error);
   EXPECT_THROW(meanCurvature(m, Adjacency{}, {static_cast<uint32_t>(m.numFaces())}, group, {}), Error);
   EXPECT_THROW(meanCurvature(m, Adjacency{}, {0}, {}, {}), Error);
+}
+
+TEST(DenseCurvature, PaperSubdivisionAgreesWithExactIntegral) {
+  // The paper's 80 spherical triangles refined three times (finest crossing
+  // ones by inside fraction) against the exact integral, both at the raw
+  // centroid: the two computations of A_in agree to well under 1 %.
+  const Mesh m = torus(3.0, 1.0, 60, 20);
+  const Adjacency adj = buildAdjacency(m);
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); f += 3) faces.push_back(f);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams exact, paper;
+  exact.lift_centroid = paper.lift_centroid = false;
+  paper.method = CurvatureMethod::PaperSphere;
+  const auto a = meanCurvature(m, adj, faces, group, exact);
+  const auto b = meanCurvature(m, adj, faces, group, paper);
+  double worst = 0;
+  for (size_t i = 0; i < faces.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]) * 1.0 /* a = 1 */);
+  std::printf("[curvature] paper subdivision vs exact: largest |dH| %.4f (H in 0.25..0.625)\n", worst);
+  EXPECT_LE(worst, 0.01);
+  paper.refine_depth = 9;
+  EXPECT_THROW(meanCurvature(m, adj, faces, group, paper), Error);
 }
