@@ -7,7 +7,13 @@
 // are unassigned). Per folder: the mean over all such segments pooled over
 // the folder's models ("pooled best IoU"), and the area-weighted mean.
 //
-// Usage: dense_quality [--beta-r X] [--beta-g X] [--beta-c X] [--verbose] [folder...]
+// With --split-mask the dense mask comes from the §3 split (splitSparseDense
+// defaults) and the IoU is still taken on the GT sphere/torus/freeform
+// segments (faces the split calls sparse count as unassigned).
+//
+// Usage: dense_quality [--beta-r X] [--beta-g X] [--beta-c X] [--merge X] [--crease DEG]
+//                      [--split-mask] [--groups-only] [--verbose] [folder...]
+//   DQ_SEGMENTS=1 lists every segment with best IoU below 0.6.
 //   folders default to real synth genuine under CADSEG_SHARED_DIR/data.
 #include <algorithm>
 #include <chrono>
@@ -23,6 +29,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/dense.h"
 #include "cadseg/io.h"
+#include "cadseg/split.h"
 #include "cadseg/weld.h"
 
 using namespace cadseg;
@@ -32,7 +39,8 @@ int main(int argc, char** argv) {
   CurvatureParams cp;
   MeanShiftParams mp;
   bool verbose = false;
-  bool groups_only = false;  // baseline: every connected dense group one region
+  bool groups_only = false;
+  bool split_mask = false;  // dense mask from the §3 split instead of the GT types  // baseline: every connected dense group one region
   std::vector<std::string> folders;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -43,8 +51,10 @@ int main(int argc, char** argv) {
     else if (a == "--mode-merge") mp.mode_merge = next();
     else if (a == "--verbose") verbose = true;
     else if (a == "--groups-only") groups_only = true;
+    else if (a == "--split-mask") split_mask = true;
     else if (a == "--merge") mp.merge_curvature = next();
     else if (a == "--crease") mp.crease_angle_deg = next();
+    else if (a == "--rel-bw") mp.relative_bandwidth = next();
     else folders.push_back(a);
   }
   if (folders.empty())
@@ -92,6 +102,15 @@ int main(int argc, char** argv) {
       for (size_t f = 0; f < gid.size(); ++f)
         if (gtype[f] == "sphere" || gtype[f] == "torus" || gtype[f] == "freeform") { dense[f] = 1; ++nd; }
       if (nd == 0) continue;
+      if (split_mask) {
+        const SplitResult sp = splitSparseDense(scaled, adj);
+        dense = sp.dense;
+        nd = sp.dense_count;
+      }
+      // IoU is always measured on the GT sphere/torus/freeform segments.
+      std::vector<uint8_t> gt_mask(mesh.numFaces(), 0);
+      for (size_t f = 0; f < gid.size(); ++f)
+        gt_mask[f] = gtype[f] == "sphere" || gtype[f] == "torus" || gtype[f] == "freeform";
       const auto t0 = std::chrono::steady_clock::now();
       DenseResult r = segmentDense(scaled, adj, dense, cp, mp);
       if (groups_only) {
@@ -112,7 +131,7 @@ int main(int argc, char** argv) {
       std::map<std::pair<int64_t, int32_t>, double> inter;
       for (size_t f = 0; f < gid.size(); ++f) {
         reg_area[r.region_of_face[f]] += area[f];
-        if (!dense[f]) continue;
+        if (!gt_mask[f]) continue;
         seg_area[gid[f]] += area[f];
         if (r.region_of_face[f] >= 0) inter[{gid[f], r.region_of_face[f]}] += area[f];
       }
@@ -125,7 +144,7 @@ int main(int argc, char** argv) {
         std::map<int64_t, size_t> seg_tris;
         std::map<int32_t, size_t> reg_tris;
         for (size_t f = 0; f < gid.size(); ++f) {
-          if (dense[f]) seg_tris[gid[f]]++;
+          if (gt_mask[f]) seg_tris[gid[f]]++;
           reg_tris[r.region_of_face[f]]++;
         }
         for (const auto& [sg, a] : seg_area) {

@@ -15,15 +15,19 @@ enum class CurvatureMethod {
 };
 
 struct CurvatureParams {
-  double beta_r = 1.25;      // β_r: sphere radius r = β_r · l_r (l_r: mean edge length of the group)
+  // β_r: sphere radius r = β_r · l_r (l_r: mean side length of the face's
+  // group). 1.25 by measurement: curvature within 5 % on the analytic tests
+  // (tests/dense) and every blend of the filleted block its own region; at
+  // 2.0 the larger sphere blurs the corner patches into the fillet strips.
+  double beta_r = 1.25;
   CurvatureMethod method = CurvatureMethod::Exact;
   // PaperSphere only: times the spherical triangles crossing the surface are
   // refined (paper 3); the finest ones count by their inside fraction.
   int refine_depth = 3;
-  // Beyond the paper (see src/dense/curvature.cpp): the faceted mesh puts a face's centroid
-  // below the smooth surface, which biases H low by a few per cent at
-  // β_r <= 1.5; lift_centroid evaluates a second time at the centroid
-  // lifted onto the smooth surface estimated from the first value.
+  // Beyond the paper (Exact only; see src/dense/curvature.cpp): the faceted
+  // mesh puts a face's centroid below the mesh's mean surface, which biases
+  // H low (−5.6 % on a sphere at β_r = 1.25, edge 0.1 R); lift_centroid
+  // evaluates a second time at the centroid lifted by ⅛ H₀ · mean |v_i − P|².
   bool lift_centroid = true;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
@@ -59,6 +63,12 @@ struct MeanShiftParams {
   // neck_min_core faces remain (src/dense/merge.cpp). 0 = off.
   int neck_erosion = 1;
   size_t neck_min_core = 10;
+  // Experimental (segmentDense only): h_c capped at relative_bandwidth ·
+  // median |c| of the group, so a small group (where β_c / l_m is wider than
+  // the curvatures) still separates a sphere from a cylinder of the same
+  // radius. Off: measured worse on real/ and synth/ (0.3: 0.59 / 0.81
+  // pooled best IoU against 0.69 / 0.89 off). 0 = off.
+  double relative_bandwidth = 0;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 
@@ -74,9 +84,13 @@ struct MeanShiftResult {
 MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
                           const MeanShiftParams& params = {});
 
-// Mean curvature at the barycentre of each face in `faces` (scaled mesh).
-// Convex is positive. Returns one value per entry of faces.
-// group: per face, its connected dense group (for l_r), or -1.
+// Mean curvature at the barycentre of each face in `faces` (scaled mesh;
+// any units work: H is in 1 / mesh unit). Convex is positive (outward
+// orientation). Returns one value per entry of faces, finite always.
+// group: per face of the mesh, its connected dense group (for l_r), or -1
+// (such faces use the mean side length of `faces`). adj is used by
+// PaperSphere only (edge pseudo-normals); Exact accepts an empty one.
+// Throws cadseg::Error on bad sizes, ids or parameters.
 std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
                                   const std::vector<int32_t>& group, const CurvatureParams& params = {});
 
@@ -90,6 +104,10 @@ struct DenseResult {
 };
 
 // dense: per-face flag of the faces to segment (after §4 claimed some).
+// Groups: dense faces connected across edges with a dihedral deviation
+// below crease_angle_deg; per group curvature (§5.1), mean shift (§5.2),
+// connectivity split, then the merge and neck split beyond the paper.
+// Regions numbered by first face. Same output for any thread count.
 DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
                          const CurvatureParams& cparams = {}, const MeanShiftParams& mparams = {});
 

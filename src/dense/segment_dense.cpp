@@ -1,6 +1,7 @@
 // Paper §5: segmentation of the dense region. Per connected dense group:
 // mean curvature (§5.1), mean shift on (P, H) (§5.2), then each mode's
 // faces split by mesh connectivity.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -86,10 +87,18 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
       }
     }
     const double l_m = b.longestEdge();
-    tol[gi] = l_m > 0 ? mparams.merge_curvature * mparams.beta_c / l_m : 0.0;
+    double h_c = l_m > 0 ? mparams.beta_c / l_m : 0.0;
+    if (mparams.relative_bandwidth > 0 && !c.empty()) {
+      std::vector<double> a(c.size());
+      for (size_t i = 0; i < c.size(); ++i) a[i] = std::abs(c[i]);
+      std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+      const double cap = mparams.relative_bandwidth * a[a.size() / 2];
+      if (cap > 0) h_c = std::min(h_c, cap);
+    }
+    tol[gi] = mparams.merge_curvature * h_c;
     int32_t k = 1;
     if (l_m > 0 && mem.size() > 1) {
-      const MeanShiftResult ms = meanShift(P, c, mparams.beta_g * l_m, mparams.beta_c / l_m, mparams);
+      const MeanShiftResult ms = meanShift(P, c, mparams.beta_g * l_m, h_c, mparams);
       for (size_t i = 0; i < mem.size(); ++i) cluster_key[mem[i]] = offset + ms.cluster[i];
       k = static_cast<int32_t>(ms.num_clusters);
     } else {
