@@ -7,7 +7,13 @@
 // are unassigned). Per folder: the mean over all such segments pooled over
 // the folder's models ("pooled best IoU"), and the area-weighted mean.
 //
-// Usage: dense_quality [--beta-r X] [--beta-g X] [--beta-c X] [--verbose] [folder...]
+// With --split-mask the dense mask comes from the §3 split (splitSparseDense
+// defaults) and the IoU is still taken on the GT sphere/torus/freeform
+// segments (faces the split calls sparse count as unassigned).
+//
+// Usage: dense_quality [--beta-r X] [--beta-g X] [--beta-c X] [--merge X] [--crease DEG]
+//                      [--split-mask] [--groups-only] [--verbose] [folder...]
+//   DQ_SEGMENTS=1 lists every segment with best IoU below 0.6.
 //   folders default to real synth genuine under CADSEG_SHARED_DIR/data.
 #include <algorithm>
 #include <chrono>
@@ -23,6 +29,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/dense.h"
 #include "cadseg/io.h"
+#include "cadseg/split.h"
 #include "cadseg/weld.h"
 
 using namespace cadseg;
@@ -32,7 +39,8 @@ int main(int argc, char** argv) {
   CurvatureParams cp;
   MeanShiftParams mp;
   bool verbose = false;
-  bool groups_only = false;  // baseline: every connected dense group one region
+  bool groups_only = false;
+  bool split_mask = false;  // dense mask from the §3 split instead of the GT types  // baseline: every connected dense group one region
   std::vector<std::string> folders;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -43,14 +51,16 @@ int main(int argc, char** argv) {
     else if (a == "--mode-merge") mp.mode_merge = next();
     else if (a == "--verbose") verbose = true;
     else if (a == "--groups-only") groups_only = true;
+    else if (a == "--split-mask") split_mask = true;
     else if (a == "--merge") mp.merge_curvature = next();
     else if (a == "--crease") mp.crease_angle_deg = next();
+    else if (a == "--rel-bw") mp.relative_bandwidth = next();
     else folders.push_back(a);
   }
   if (folders.empty())
     for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
 
-  double total_seconds = 0;
+  double total_seconds = 0, total_curv = 0, total_ms = 0;
   size_t total_dense = 0;
   for (const auto& folder : folders) {
     if (!fs::is_directory(folder)) { std::printf("%s: missing\n", folder.c_str()); continue; }
@@ -92,6 +102,15 @@ int main(int argc, char** argv) {
       for (size_t f = 0; f < gid.size(); ++f)
         if (gtype[f] == "sphere" || gtype[f] == "torus" || gtype[f] == "freeform") { dense[f] = 1; ++nd; }
       if (nd == 0) continue;
+      if (split_mask) {
+        const SplitResult sp = splitSparseDense(scaled, adj);
+        dense = sp.dense;
+        nd = sp.dense_count;
+      }
+      // IoU is always measured on the GT sphere/torus/freeform segments.
+      std::vector<uint8_t> gt_mask(mesh.numFaces(), 0);
+      for (size_t f = 0; f < gid.size(); ++f)
+        gt_mask[f] = gtype[f] == "sphere" || gtype[f] == "torus" || gtype[f] == "freeform";
       const auto t0 = std::chrono::steady_clock::now();
       DenseResult r = segmentDense(scaled, adj, dense, cp, mp);
       if (groups_only) {
@@ -101,6 +120,8 @@ int main(int argc, char** argv) {
       }
       total_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       total_dense += nd;
+      total_curv += r.seconds_curvature;
+      total_ms += r.seconds_meanshift;
       const std::vector<double> area = faceAreas(mesh);
       // Areas of GT segments, predicted regions and their intersections.
       std::map<int64_t, double> seg_area;
@@ -110,7 +131,7 @@ int main(int argc, char** argv) {
       std::map<std::pair<int64_t, int32_t>, double> inter;
       for (size_t f = 0; f < gid.size(); ++f) {
         reg_area[r.region_of_face[f]] += area[f];
-        if (!dense[f]) continue;
+        if (!gt_mask[f]) continue;
         seg_area[gid[f]] += area[f];
         if (r.region_of_face[f] >= 0) inter[{gid[f], r.region_of_face[f]}] += area[f];
       }
@@ -118,6 +139,23 @@ int main(int argc, char** argv) {
       for (const auto& [k, a] : inter) {
         const double iou = a / (seg_area[k.first] + reg_area[k.second] - a);
         best[k.first] = std::max(best[k.first], iou);
+      }
+      if (std::getenv("DQ_SEGMENTS")) {
+        std::map<int64_t, size_t> seg_tris;
+        std::map<int32_t, size_t> reg_tris;
+        for (size_t f = 0; f < gid.size(); ++f) {
+          if (gt_mask[f]) seg_tris[gid[f]]++;
+          reg_tris[r.region_of_face[f]]++;
+        }
+        for (const auto& [sg, a] : seg_area) {
+          double b = 0; int32_t br = -1; double ba = 0;
+          for (const auto& [k, ia] : inter)
+            if (k.first == sg) { const double iou = ia / (a + reg_area[k.second] - ia); if (iou > b) { b = iou; br = k.second; ba = ia; } }
+          if (b < 0.6)
+            std::printf("    seg %4lld %-8s tris %5zu  best IoU %.3f  region %d tris %zu  covers %.2f of seg, %.2f of region\n",
+                        (long long)sg, seg_type[sg].c_str(), seg_tris[sg], b, br, br >= 0 ? reg_tris[br] : 0, ba / a,
+                        br >= 0 ? ba / reg_area[br] : 0.0);
+        }
       }
       double m_iou = 0;
       for (const auto& [s, a] : seg_area) {
@@ -141,5 +179,7 @@ int main(int argc, char** argv) {
   }
   std::printf("dense faces %zu in %.2f s (%.0f faces/s)\n", total_dense, total_seconds,
               total_seconds > 0 ? total_dense / total_seconds : 0.0);
+  std::printf("  curvature %.2f s (%.0f faces/s), mean shift and the rest %.2f s (%.0f faces/s)\n", total_curv,
+              total_curv > 0 ? total_dense / total_curv : 0.0, total_ms, total_ms > 0 ? total_dense / total_ms : 0.0);
   return 0;
 }

@@ -33,12 +33,15 @@
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
 #include "dense/bvh.h"
+#include "dense/curvature_paper.h"
 
 namespace cadseg {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Largest centroid lift, as a fraction of r (keeps crease faces sane).
+constexpr double kMaxLift = 0.1;
 
 enum class Kind : uint8_t { Vertex, Entry, Exit };
 
@@ -125,7 +128,6 @@ double clippedSolidAngle(const Vec3& A, const Vec3& B, const Vec3& C, const Vec3
 
 std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
                                   const std::vector<int32_t>& group, const CurvatureParams& params) {
-  (void)adj;
   const size_t F = scaled.numFaces();
   if (group.size() != F) throw Error("meanCurvature: group must have one entry per face of the mesh");
   if (!(params.beta_r > 0) || !std::isfinite(params.beta_r))
@@ -156,6 +158,10 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   if (faces.empty()) return H;
   const dense::TriangleBvh bvh(scaled);
   std::vector<Vec3> normal = faceNormals(scaled);
+  const bool paper = params.method == CurvatureMethod::PaperSphere;
+  if (paper && (params.refine_depth < 0 || params.refine_depth > 8))
+    throw Error("meanCurvature: refine_depth must be between 0 and 8 (paper: 3)");
+  const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, normal) : dense::PseudoNormals{};
 
   auto work = [&](const tbb::blocked_range<size_t>& range) {
     std::vector<uint32_t> local;
@@ -167,14 +173,51 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       const double r = params.beta_r * lr;
       if (!(r > 0)) continue;
       const Vec3 P = faceCentroid(scaled, f);
+      const Vec3& nf = normal[f];
+      if (paper) {
+        // Nearest-triangle inside test needs the triangles within reach of
+        // the sphere points: a ball of 2r around P.
+        local.clear();
+        bvh.queryBall(P, 2 * r, local);
+        const double om = dense::paperSphereOmega(scaled, normal, pn, local, P, r, params.refine_depth);
+        const double hp = om / (kPi * r);
+        H[i] = std::isfinite(hp) ? hp : 0.0;
+        continue;
+      }
+      // Query once with room for the lifted point (|δ| <= kMaxLift · r).
       local.clear();
-      bvh.queryBall(P, r, local);
+      bvh.queryBall(P, r * (1 + kMaxLift), local);
       double omega = 0;
       for (uint32_t t : local) {
         // P lies in its own face's plane (flux 0); zero-area faces have no normal.
         if (t == f || normal[t] == Vec3{}) continue;
         omega += dense::clippedSolidAngle(scaled.corner(t, 0) - P, scaled.corner(t, 1) - P,
                                           scaled.corner(t, 2) - P, normal[t], r);
+      }
+      if (params.lift_centroid && !(nf == Vec3{})) {
+        // Second pass at P' = P + δ n. A smooth surface of mean curvature H₀
+        // through the corners lies ½ H₀ · mean |v_i − P|² above the centroid,
+        // but the faceted surface around P is itself below the smooth one:
+        // averaged over a face its depth is ¾ of the centroid's (for a
+        // quadratic surface: mean |x|² over the face = ¼ of the corners'
+        // mean), so the centroid sits ¼ of that below the mesh's mean
+        // surface — δ = ⅛ H₀ · mean |v_i − P|² (measured: removes the bias
+        // on spheres, cylinders and tori at every β_r, tests/dense).
+        double m2 = 0;
+        for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
+        const double h0 = omega / (kPi * r);
+        const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -kMaxLift * r, kMaxLift * r);
+        if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
+          const Vec3 Q = P + nf * delta;
+          double om = 0;
+          for (uint32_t t : local) {
+            if (normal[t] == Vec3{}) continue;
+            om += dense::clippedSolidAngle(scaled.corner(t, 0) - Q, scaled.corner(t, 1) - Q,
+                                           scaled.corner(t, 2) - Q, normal[t], r);
+          }
+          // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
+          omega = om + (delta < 0 ? -2.0 * kPi : 2.0 * kPi);
+        }
       }
       const double h = omega / (kPi * r);
       H[i] = std::isfinite(h) ? h : 0.0;

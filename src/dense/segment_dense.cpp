@@ -1,6 +1,7 @@
 // Paper §5: segmentation of the dense region. Per connected dense group:
 // mean curvature (§5.1), mean shift on (P, H) (§5.2), then each mode's
 // faces split by mesh connectivity.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -86,10 +87,18 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
       }
     }
     const double l_m = b.longestEdge();
-    tol[gi] = l_m > 0 ? mparams.merge_curvature * mparams.beta_c / l_m : 0.0;
+    double h_c = l_m > 0 ? mparams.beta_c / l_m : 0.0;
+    if (mparams.relative_bandwidth > 0 && !c.empty()) {
+      std::vector<double> a(c.size());
+      for (size_t i = 0; i < c.size(); ++i) a[i] = std::abs(c[i]);
+      std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+      const double cap = mparams.relative_bandwidth * a[a.size() / 2];
+      if (cap > 0) h_c = std::min(h_c, cap);
+    }
+    tol[gi] = mparams.merge_curvature * h_c;
     int32_t k = 1;
     if (l_m > 0 && mem.size() > 1) {
-      const MeanShiftResult ms = meanShift(P, c, mparams.beta_g * l_m, mparams.beta_c / l_m, mparams);
+      const MeanShiftResult ms = meanShift(P, c, mparams.beta_g * l_m, h_c, mparams);
       for (size_t i = 0; i < mem.size(); ++i) cluster_key[mem[i]] = offset + ms.cluster[i];
       k = static_cast<int32_t>(ms.num_clusters);
     } else {
@@ -101,6 +110,8 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
   if (mparams.merge_curvature > 0 && res.num_regions > 1)
     res.num_regions = dense::mergeSimilarRegions(scaled, adj, res.curvature, faceAreas(scaled), group, tol,
                                                  res.region_of_face);
+  if (mparams.neck_erosion > 0 && res.num_regions > 0)
+    res.num_regions = dense::splitNecks(scaled, adj, mparams.neck_erosion, mparams.neck_min_core, res.region_of_face);
   const auto t2 = Clock::now();
   res.seconds_curvature = std::chrono::duration<double>(t1 - t0).count();
   res.seconds_meanshift = std::chrono::duration<double>(t2 - t1).count();
