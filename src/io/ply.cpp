@@ -158,7 +158,10 @@ ReadResult readPly(std::string_view d, const std::string& name, const ReadOption
     size_t min_bytes = 0;
     for (const Property& p : e.props)
       min_bytes += fmt == Format::Ascii ? 2 : typeSize(p.is_list ? p.count_type : p.type);
-    if (min_bytes > 0 && e.count > src.remaining() / min_bytes + 1)
+    // An element without properties holds no data: nothing to read however
+    // large its count (iterating a lying count would hang).
+    if (e.props.empty()) continue;
+    if (e.count > src.remaining() / min_bytes + 1)
       src.fail("element '" + e.name + "' claims " + std::to_string(e.count) + " entries but the file is too short");
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     int ix = -1, iy = -1, iz = -1, ilist = -1;

@@ -108,6 +108,11 @@ std::vector<Case> corpus() {
   c.push_back({"ply_index_range.ply", ply(1, "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), false});
   c.push_back({"ply_lying_count.ply", ply(5, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), false});
   c.push_back({"ply_huge_count.ply", ply(2000000000, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), false});
+  // Found by fuzzing: a property-less element with a huge count must not
+  // make the reader spin (it was a 27 s timeout).
+  c.push_back({"ply_empty_element.ply",
+               "ply\nformat ascii 1.0\nelement junk 999999999\n" + ply(1, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").substr(21),
+               true});
   c.push_back({"ply_ok.ply", ply(1, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), true});
   c.push_back({"off_lying.off", "OFF\n3 9 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false});
   c.push_back({"garbage.stl", std::string(300, '\x7f'), false});
