@@ -116,33 +116,94 @@ std::optional<FitResult> fitType(SurfaceType t, const Sample& s, const Vec3& axi
 }
 
 
-// Relabels regions by their connected pieces through two-sided edges only:
-// a region never continues across a non-manifold edge or jumps between
-// disconnected parts. origin[new id] = old id.
-std::vector<int32_t> manifoldPieces(const Mesh& m, const Adjacency& adj, std::vector<int32_t>& rof) {
+// Relabels regions by their connected pieces within one body: a body is a
+// connected component through two-sided edges (a solid's shell); touching
+// bodies of an assembly meet at non-manifold edges, and a region never
+// spans two of them. origin[new id] = old id.
+std::vector<int32_t> bodyPieces(const Mesh& m, const Adjacency& adj, std::vector<int32_t>& rof,
+                                std::vector<int32_t>& body) {
   const size_t nf = m.numFaces();
-  std::vector<int32_t> label(nf, -1), origin;
+  body.assign(nf, -1);
+  // At a non-manifold edge, each face continues into the face met first when
+  // turning about the edge into the solid behind it (radial order); mutual
+  // choices connect, as a two-sided edge does.
+  std::vector<std::vector<uint32_t>> extra(nf);
+  for (uint32_t e = 0; e < adj.numEdges(); ++e) {
+    const uint32_t k = adj.valence(e), b = adj.edge_offsets[e];
+    if (k < 3) continue;
+    const uint32_t h0 = adj.edge_he[b];
+    const Tri& t0 = m.triangles[h0 / 3];
+    uint32_t lo = t0[h0 % 3], hi = t0[(h0 % 3 + 1) % 3];
+    if (lo > hi) std::swap(lo, hi);
+    const Vec3 d = normalized(m.positions[hi] - m.positions[lo]);
+    const Vec3 ref = std::fabs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 e1 = normalized(cross(d, ref)), e2 = cross(d, e1);
+    std::vector<std::pair<double, uint32_t>> around;  // (angle, face)
+    std::vector<int> towards(k, 0);                    // +1: inside lies at larger angles
+    for (uint32_t i = 0; i < k; ++i) {
+      const uint32_t h = adj.edge_he[b + i], f = h / 3;
+      const Vec3 w = m.corner(f, int((h % 3 + 2) % 3)) - m.positions[lo];
+      const double th = std::atan2(dot(w, e2), dot(w, e1));
+      around.emplace_back(th, i);
+      const Vec3 tang = cross(d, w);
+      towards[i] = dot(tang, faceNormal(m, f)) < 0 ? +1 : -1;
+    }
+    // Coincident faces (touching bodies) share an angle: order them so that
+    // each face's inside side faces away from its twin's (angle + ε·towards).
+    for (auto& [th, i] : around)
+      if (th < -M_PI + 1e-9) th += 2 * M_PI;
+    std::sort(around.begin(), around.end(), [&](const auto& x, const auto& y) {
+      if (std::fabs(x.first - y.first) > 1e-9) return x.first < y.first;
+      if (towards[x.second] != towards[y.second]) return towards[x.second] < towards[y.second];
+      return x.second < y.second;
+    });
+    std::vector<uint32_t> pos(k);
+    for (uint32_t r = 0; r < k; ++r) pos[around[r].second] = r;
+    auto choice = [&](uint32_t i) {
+      const uint32_t r = pos[i];
+      return around[(r + (towards[i] > 0 ? 1 : k - 1)) % k].second;
+    };
+    for (uint32_t i = 0; i < k; ++i) {
+      const uint32_t j = choice(i);
+      if (j != i && choice(j) == i && i < j) {
+        const uint32_t fi = adj.edge_he[b + i] / 3, fj = adj.edge_he[b + j] / 3;
+        extra[fi].push_back(fj);
+        extra[fj].push_back(fi);
+      }
+    }
+  }
   std::vector<uint32_t> stack;
+  int32_t nb = 0;
   for (uint32_t s = 0; s < nf; ++s) {
-    if (rof[s] < 0 || label[s] >= 0) continue;
-    const int32_t id = int32_t(origin.size());
-    origin.push_back(rof[s]);
-    label[s] = id;
+    if (body[s] >= 0) continue;
+    body[s] = nb;
     stack.push_back(s);
     while (!stack.empty()) {
       const uint32_t f = stack.back();
       stack.pop_back();
       for (uint32_t c = 0; c < 3; ++c) {
         const uint32_t o = adj.pair[3 * f + c];
-        if (o == kNone) continue;
-        const uint32_t g = o / 3;
-        if (label[g] < 0 && rof[g] == rof[f]) {
-          label[g] = id;
-          stack.push_back(g);
+        if (o != kNone && body[o / 3] < 0) {
+          body[o / 3] = nb;
+          stack.push_back(o / 3);
         }
       }
+      for (uint32_t g : extra[f])
+        if (body[g] < 0) {
+          body[g] = nb;
+          stack.push_back(g);
+        }
     }
+    ++nb;
   }
+  std::map<std::pair<int32_t, int32_t>, int32_t> keys;
+  std::vector<int32_t> key(nf, -1), label;
+  for (uint32_t f = 0; f < nf; ++f)
+    if (rof[f] >= 0) key[f] = keys.try_emplace({rof[f], body[f]}, int32_t(keys.size())).first->second;
+  const uint32_t n = labelComponents(m, adj, key, label);
+  std::vector<int32_t> origin(n, -1);
+  for (uint32_t f = 0; f < nf; ++f)
+    if (label[f] >= 0) origin[label[f]] = rof[f];
   rof = std::move(label);
   return origin;
 }
@@ -233,7 +294,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
                          const TypingParams& p, const SparseParams& sparse) {
   const size_t nf = m.numFaces();
   // Faces per region piece (the per-face labels are the truth).
-  const std::vector<int32_t> origin = manifoldPieces(m, adj, rof);
+  std::vector<int32_t> body;
+  const std::vector<int32_t> origin = bodyPieces(m, adj, rof, body);
   int32_t nreg = int32_t(origin.size());
   std::vector<std::vector<uint32_t>> faces(nreg);
   for (uint32_t f = 0; f < nf; ++f)
@@ -327,13 +389,15 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     std::map<std::pair<int32_t, int32_t>, double> len;
     for (uint32_t e = 0; e < adj.numEdges(); ++e) {
       const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
-      if (k != 2) continue;  // boundary, or non-manifold: bodies touch there
+      if (k < 2) continue;
       const uint32_t h0 = adj.edge_he[b];
       const Tri& t = m.triangles[h0 / 3];
       const double l = norm(m.positions[t[h0 % 3]] - m.positions[t[(h0 % 3 + 1) % 3]]);
       for (uint32_t i = 0; i < k; ++i)
         for (uint32_t j = i + 1; j < k; ++j) {
-          int32_t a = rof[adj.edge_he[b + i] / 3], c = rof[adj.edge_he[b + j] / 3];
+          const uint32_t fa = adj.edge_he[b + i] / 3, fc = adj.edge_he[b + j] / 3;
+          if (body[fa] != body[fc]) continue;  // touching bodies never merge
+          int32_t a = rof[fa], c = rof[fc];
           if (a < 0 || c < 0) continue;
           a = find(a);
           c = find(c);
