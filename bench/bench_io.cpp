@@ -1,6 +1,8 @@
 // Read + weld + adjacency of a 1M-triangle binary STL (foundation issue).
-// The mesh: a torus tessellated 708 x 708 x 2 ~ 1.0M triangles, written to a
-// temporary file once.
+// Two meshes, each written to a temporary file once: a torus tessellated
+// 708 x 708 x 2 ~ 1.0M regular triangles (BM_*1M), and the CAD-like plate
+// plateWithHoles(largePlateParams()) ~ 1.08M triangles, fans of slender
+// plane triangles and hole strips with high-valence vertices (BM_*Plate1M).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/io.h"
+#include "cadseg/synth.h"
 #include "cadseg/weld.h"
 
 using namespace cadseg;
@@ -39,44 +42,66 @@ const std::string& stlPath() {
   return p;
 }
 
-void BM_ReadStl1M(benchmark::State& st) {
-  const std::string& p = stlPath();
+const std::string& platePath() {
+  static const std::string p = [] {
+    const std::string path = (std::filesystem::temp_directory_path() / "cadseg_bench_plate_1m.stl").string();
+    writeStlBinary(path, plateWithHoles(largePlateParams()).mesh);
+    return path;
+  }();
+  return p;
+}
+
+void readStl(benchmark::State& st, const std::string& p) {
   for (auto _ : st) {
     ReadResult r = readMesh(p);
     benchmark::DoNotOptimize(r.mesh.triangles.data());
     st.counters["triangles"] = double(r.mesh.numFaces());
   }
 }
-BENCHMARK(BM_ReadStl1M)->Unit(benchmark::kMillisecond);
 
-void BM_Weld1M(benchmark::State& st) {
-  const ReadResult r = readMesh(stlPath());
+void weldStl(benchmark::State& st, const std::string& p) {
+  const ReadResult r = readMesh(p);
   for (auto _ : st) {
     WeldResult w = weld(r.mesh);
     benchmark::DoNotOptimize(w.mesh.positions.data());
     st.counters["vertices"] = double(w.mesh.numVertices());
   }
 }
-BENCHMARK(BM_Weld1M)->Unit(benchmark::kMillisecond);
 
-void BM_Adjacency1M(benchmark::State& st) {
-  const Mesh m = weld(readMesh(stlPath()).mesh).mesh;
+void adjacencyStl(benchmark::State& st, const std::string& p) {
+  const Mesh m = weld(readMesh(p).mesh).mesh;
   for (auto _ : st) {
     Adjacency a = buildAdjacency(m);
     benchmark::DoNotOptimize(a.pair.data());
   }
 }
-BENCHMARK(BM_Adjacency1M)->Unit(benchmark::kMillisecond);
 
-void BM_ReadWeldAdjacency1M(benchmark::State& st) {
-  const std::string& p = stlPath();
+void readWeldAdjacencyStl(benchmark::State& st, const std::string& p) {
   for (auto _ : st) {
     const Mesh m = weld(readMesh(p).mesh).mesh;
     Adjacency a = buildAdjacency(m);
     benchmark::DoNotOptimize(a.pair.data());
+    st.counters["triangles"] = double(m.numFaces());
   }
 }
+
+void BM_ReadStl1M(benchmark::State& st) { readStl(st, stlPath()); }
+void BM_Weld1M(benchmark::State& st) { weldStl(st, stlPath()); }
+void BM_Adjacency1M(benchmark::State& st) { adjacencyStl(st, stlPath()); }
+void BM_ReadWeldAdjacency1M(benchmark::State& st) { readWeldAdjacencyStl(st, stlPath()); }
+void BM_ReadStlPlate1M(benchmark::State& st) { readStl(st, platePath()); }
+void BM_WeldPlate1M(benchmark::State& st) { weldStl(st, platePath()); }
+void BM_AdjacencyPlate1M(benchmark::State& st) { adjacencyStl(st, platePath()); }
+void BM_ReadWeldAdjacencyPlate1M(benchmark::State& st) { readWeldAdjacencyStl(st, platePath()); }
+
+BENCHMARK(BM_ReadStl1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Weld1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Adjacency1M)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadWeldAdjacency1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadStlPlate1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WeldPlate1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdjacencyPlate1M)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadWeldAdjacencyPlate1M)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
