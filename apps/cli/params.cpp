@@ -40,6 +40,41 @@ void visitParams(P& p, V&& v) {
   v("meanshift", "tolerance", "--ms-tolerance", p.meanshift.tolerance, "§5.2: convergence, shift below this fraction of the bandwidths");
   v("meanshift", "max_iterations", "--ms-max-iterations", p.meanshift.max_iterations, "§5.2: iteration cap per trajectory");
   v("meanshift", "mode_merge", "--ms-mode-merge", p.meanshift.mode_merge, "§5.2: modes closer than this fraction of the bandwidths coincide");
+  // beyond the paper: in --params files and `cadseg params` only
+  v("sparse", "local_rings", nullptr, p.sparse.local_rings, "cadseg §4.2: 2nd and 3rd RHT points come from patches within this many rings of the first (0 = uniform, the paper)");
+  v("sparse", "local_burst", nullptr, p.sparse.local_burst, "cadseg §4.2: samples per local burst");
+  v("sparse", "local_focus", nullptr, p.sparse.local_focus, "cadseg §4.2: repeats of a burst that found a circle");
+  v("sparse", "seedless_samples", nullptr, p.sparse.seedless_samples, "cadseg §4.2: the sample cap once no burst seed is left");
+  v("sparse", "refine_plane", nullptr, p.sparse.refine_plane, "cadseg §4.2: refine an accepted Gauss-sphere plane by least squares");
+  v("sparse", "local_max_patches", nullptr, p.sparse.local_max_patches, "cadseg §4.2: patches collected around a burst seed");
+  v("sparse", "local_max_degree", nullptr, p.sparse.local_max_degree, "cadseg §4.2: patches with more neighbours are not expanded through");
+  v("sparse", "paper_leftover_rules", nullptr, p.sparse.paper_leftover_rules, "§4.3: the three rules for patches left alone");
+  v("sparse", "type_by_fit", nullptr, p.sparse.type_by_fit, "cadseg §4: choose plane/cylinder/cone by 3-D fits rather than |ρ| alone");
+  v("sparse", "cone_rms_gain", nullptr, p.sparse.cone_rms_gain, "cadseg §4: a cone needs RMS below this times the cylinder RMS");
+  v("sparse", "min_cone_rho", nullptr, p.sparse.min_cone_rho, "cadseg §4: circles with |ρ| below this are no cone");
+  v("sparse", "verify_curved", nullptr, p.sparse.verify_curved, "cadseg §4: patches off a curved region's fitted surface leave it");
+  v("sparse", "axis_agree_deg", nullptr, p.sparse.axis_agree_deg, "cadseg §4: fitted axis within this of the circle normal (degrees)");
+  v("sparse", "release_unclaimed", nullptr, p.sparse.release_unclaimed, "cadseg §4.2: a circle's points leave sampling only if it claimed them");
+  v("sparse", "recover_curved", nullptr, p.sparse.recover_curved, "cadseg §4: recover curved surfaces the transform misses");
+  v("sparse", "recover_min_patches", nullptr, p.sparse.recover_min_patches, "cadseg §4: patches a recovered chain needs");
+  v("sparse", "recover_seed_patches", nullptr, p.sparse.recover_seed_patches, "cadseg §4: seed patches for recovery growth");
+  v("sparse", "min_fit_vertices", nullptr, p.sparse.min_fit_vertices, "cadseg §4: vertices a curved fit needs");
+  v("sparse", "dense_patches", nullptr, p.sparse.dense_patches, "cadseg §4.1: dense faces form patches of their own");
+  v("sparse", "dense_plane_min_faces", nullptr, p.sparse.dense_plane_min_faces, "cadseg §4.1: faces a dense patch needs to be a plane");
+  v("sparse", "merge_coplanar", nullptr, p.sparse.merge_coplanar, "cadseg §4: adjacent coplanar plane patches merge");
+  v("sparse", "coplanar_angle_deg", nullptr, p.sparse.coplanar_angle_deg, "cadseg §4: coplanar merge normal tolerance (degrees)");
+  v("sparse", "grow_regions", nullptr, p.sparse.grow_regions, "cadseg §4: regions grow into free faces on their surface");
+  v("sparse", "grow_angle_deg", nullptr, p.sparse.grow_angle_deg, "cadseg §4: growth normal tolerance (degrees)");
+  v("sparse", "fit_abs_tol", nullptr, p.sparse.fit_abs_tol, "cadseg §4: on-surface tolerance, absolute (scaled mesh)");
+  v("sparse", "fit_rel_tol", nullptr, p.sparse.fit_rel_tol, "cadseg §4: on-surface tolerance relative to the face or patch size");
+  v("curvature", "lift_centroid", nullptr, p.curvature.lift_centroid, "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
+  v("meanshift", "max_seeds", nullptr, p.meanshift.max_seeds, "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
+  v("meanshift", "seed_cell", nullptr, p.meanshift.seed_cell, "cadseg §5.2: bin size in bandwidths");
+  v("meanshift", "merge_curvature", nullptr, p.meanshift.merge_curvature, "cadseg §5: touching regions whose mean H differ by at most this × h_c merge");
+  v("meanshift", "crease_angle_deg", nullptr, p.meanshift.crease_angle_deg, "cadseg §5: dense groups do not connect across creases sharper than this (degrees)");
+  v("meanshift", "neck_erosion", nullptr, p.meanshift.neck_erosion, "cadseg §5: regions are cut at necks this many faces wide");
+  v("meanshift", "neck_min_core", nullptr, p.meanshift.neck_min_core, "cadseg §5: faces a region core needs to survive a neck cut");
+  v("meanshift", "relative_bandwidth", nullptr, p.meanshift.relative_bandwidth, "cadseg §5.2: relative curvature bandwidth (0 = the paper's h_c)");
   // typing
   v("typing", "fit_abs_tol", "--fit-abs-tol", p.typing.fit_abs_tol, "typing: absolute RMS tolerance of a primitive fit (scaled mesh)");
   v("typing", "fit_rel_tol", "--fit-rel-tol", p.typing.fit_rel_tol, "typing: RMS tolerance relative to the region's size");
@@ -73,6 +108,7 @@ nlohmann::ordered_json paramsToJson(const PipelineParams& p0) {
   j["split"]["rule"] = p.split.rule == SplitRule::Paper ? "paper" : "robust";
   j["split"]["log_m_threshold"] = p.split.log_m_threshold ? nlohmann::json(*p.split.log_m_threshold) : nlohmann::json();
   j["split"]["no_split"] = p.split.no_split;
+  j["curvature"]["method"] = p.curvature.method == CurvatureMethod::PaperSphere ? "paper" : "exact";
   visitParams(p, [&](const char* s, const char* k, const char*, auto& field, const char*) { put(j, s, k, field); });
   return j;
 }
@@ -102,6 +138,12 @@ void paramsFromJson(const nlohmann::json& j, PipelineParams& p, const std::strin
                                                                  : std::optional<double>(s["log_m_threshold"].get<double>());
       if (s.contains("no_split")) p.split.no_split = s["no_split"].get<bool>();
     }
+    if (j.contains("curvature") && j["curvature"].contains("method")) {
+      const std::string mth = j["curvature"]["method"].get<std::string>();
+      if (mth == "paper") p.curvature.method = CurvatureMethod::PaperSphere;
+      else if (mth == "exact") p.curvature.method = CurvatureMethod::Exact;
+      else throw Error(src + ": curvature.method must be \"exact\" or \"paper\"");
+    }
     visitParams(p, [&](const char* s, const char* k, const char*, auto& field, const char*) {
       if (j.contains(s) && j[s].contains(k)) field = j[s][k].get<std::decay_t<decltype(field)>>();
     });
@@ -124,10 +166,19 @@ void addParamOptions(CLI::App* cmd, ParamOptions& po) {
       "--split-log-m", [&po](double v) { po.bound.split.log_m_threshold = v; },
       "§3 manual dividing line (paper Fig. 9): natural log of m in the scaled mesh; faces below it are dense");
   po.entries.push_back({"split", "log_m_threshold", logm});
+  auto* cm = cmd->add_option_function<std::string>(
+                    "--curvature-method",
+                    [&po](const std::string& v) {
+                      po.bound.curvature.method = v == "paper" ? CurvatureMethod::PaperSphere : CurvatureMethod::Exact;
+                    },
+                    "§5.1 A_in: exact (default: solid angle of the clipped mesh) or paper (80 spherical triangles refined)")
+                 ->check(CLI::IsMember({"exact", "paper"}));
+  po.entries.push_back({"curvature", "method", cm});
   auto* ns = cmd->add_flag("--no-split", po.bound.split.no_split,
                            "Skip §3: Algorithm 1 (§4) on the whole mesh, as the paper's Fig. 10");
   po.entries.push_back({"split", "no_split", ns});
   visitParams(po.bound, [&](const char* s, const char* k, const char* flag, auto& field, const char* help) {
+    if (!flag) return;  // set through --params only
     CLI::Option* o;
     if constexpr (std::is_same_v<std::decay_t<decltype(field)>, bool>)
       o = cmd->add_option(flag, field, help)->capture_default_str()->type_name("BOOL");
