@@ -29,6 +29,7 @@
 //
 #include <Eigen/Dense>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <unordered_map>
@@ -40,10 +41,87 @@ namespace {
 
 struct Acc {
   Vec3 n;       // running mean of unit normals (not renormalised: the paper's formula)
+  Vec3 u;       // normalized(n), kept with n (looked up on every sample)
   double rho = 0;
   uint32_t k = 0;
   uint64_t key = 0;
   bool dead = false;  // discarded (see the header)
+};
+
+// Hash map from a packed cell key to the entries in that cell: open
+// addressing (linear probing, power-of-two size), entry lists reused across
+// clear(). Only lookups and appends are needed; the order of entries within
+// a cell does not matter (find() takes the earliest-created match).
+class CellMap {
+ public:
+  CellMap() { rehash(1024); }
+  void clear() {
+    for (uint32_t slot : used_slots_) vals_[slot] = kEmpty;
+    used_slots_.clear();
+    std::fill(bits_.begin(), bits_.end(), 0);
+    for (uint32_t i = 0; i < num_lists_; ++i) lists_[i].clear();
+    num_lists_ = 0;
+  }
+  const std::vector<uint32_t>* find(uint64_t key) const {
+    const size_t h = bit(key);
+    if (!(bits_[h >> 6] >> (h & 63) & 1)) return nullptr;  // most probes: an empty cell
+    for (size_t i = slot(key);; i = (i + 1) & mask_) {
+      const uint32_t v = vals_[i];
+      if (v == kEmpty) return nullptr;
+      if (keys_[i] == key) return &lists_[v];
+    }
+  }
+  // The list of `key`, created empty when absent.
+  std::vector<uint32_t>& at(uint64_t key) {
+    for (size_t i = slot(key);; i = (i + 1) & mask_) {
+      const uint32_t v = vals_[i];
+      if (v == kEmpty) {
+        if (2 * (used_slots_.size() + 1) > keys_.size()) {
+          rehash(2 * keys_.size());
+          return at(key);
+        }
+        keys_[i] = key;
+        vals_[i] = num_lists_;
+        const size_t h = bit(key);
+        bits_[h >> 6] |= uint64_t(1) << (h & 63);
+        used_slots_.push_back(uint32_t(i));
+        if (num_lists_ == lists_.size()) lists_.emplace_back();
+        return lists_[num_lists_++];
+      }
+      if (keys_[i] == key) return lists_[v];
+    }
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = 0xffffffffu;
+  size_t slot(uint64_t key) const { return size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  // A filter of which keys are present: 2^17 bits (16 KiB, cache-resident).
+  static size_t bit(uint64_t key) { return size_t((key * 0xC2B2AE3D27D4EB4Full) >> (64 - 17)); }
+  void rehash(size_t cap) {
+    std::vector<uint64_t> ok = std::move(keys_);
+    std::vector<uint32_t> ov = std::move(vals_);
+    keys_.assign(cap, 0);
+    vals_.assign(cap, kEmpty);
+    mask_ = cap - 1;
+    shift_ = 64 - uint32_t(std::countr_zero(cap));
+    used_slots_.clear();
+    for (size_t j = 0; j < ov.size(); ++j) {
+      if (ov[j] == kEmpty) continue;
+      size_t i = slot(ok[j]);
+      while (vals_[i] != kEmpty) i = (i + 1) & mask_;
+      keys_[i] = ok[j];
+      vals_[i] = ov[j];
+      used_slots_.push_back(uint32_t(i));
+    }
+  }
+  std::vector<uint64_t> keys_;
+  std::vector<uint32_t> vals_;
+  std::vector<uint32_t> used_slots_;
+  std::vector<uint64_t> bits_ = std::vector<uint64_t>((size_t(1) << 17) / 64, 0);
+  std::vector<std::vector<uint32_t>> lists_;
+  uint32_t num_lists_ = 0;
+  size_t mask_ = 0;
+  uint32_t shift_ = 64;
 };
 
 class Accumulator {
@@ -73,11 +151,12 @@ class Accumulator {
     if (hit < 0) {
       Acc a;
       a.n = n;
+      a.u = normalized(n);
       a.rho = rho;
       a.k = 1;
       a.key = key(n, rho);
       acc_.push_back(a);
-      grid_[a.key].push_back(uint32_t(acc_.size() - 1));
+      grid_.at(a.key).push_back(uint32_t(acc_.size() - 1));
       return uint32_t(acc_.size() - 1);
     }
     Acc& a = acc_[hit];
@@ -87,11 +166,13 @@ class Accumulator {
     a.n = (a.n * k + n2) / (k + 1);
     a.rho = (a.rho * k + r2) / (k + 1);
     a.k += 1;
-    const uint64_t nk = key(normalized(a.n), a.rho);
+    a.u = normalized(a.n);
+    const uint64_t nk = key(a.u, a.rho);
     if (nk != a.key) {
-      auto& v = grid_[a.key];
+      auto& v = grid_.at(a.key);
       v.erase(std::find(v.begin(), v.end(), uint32_t(hit)));
-      grid_[nk].push_back(uint32_t(hit));
+      auto& w = grid_.at(nk);  // kept in increasing entry order (see find)
+      w.insert(std::lower_bound(w.begin(), w.end(), uint32_t(hit)), uint32_t(hit));
       a.key = nk;
     }
     return uint32_t(hit);
@@ -120,15 +201,18 @@ class Accumulator {
       for (int32_t b = lo[1]; b <= hi[1]; ++b)
         for (int32_t c = lo[2]; c <= hi[2]; ++c)
           for (int32_t d = lo[3]; d <= hi[3]; ++d) {
-            auto it = grid_.find(pack(a, b, c, d));
-            if (it == grid_.end()) continue;
-            for (uint32_t e : it->second) {
-              if (best >= 0 && int32_t(e) >= best) continue;
+            const std::vector<uint32_t>* cell_entries = grid_.find(pack(a, b, c, d));
+            if (!cell_entries) continue;
+            // Entries in a cell are in increasing order: the first match
+            // is the cell's earliest, and later ones cannot beat `best`.
+            for (uint32_t e : *cell_entries) {
+              if (best >= 0 && int32_t(e) >= best) break;
               const Acc& x = acc_[e];
               if (x.dead) continue;
               if (std::fabs(x.rho - rho) >= rho_tol_) continue;
-              if (dot(normalized(x.n), n) <= cos_tol_) continue;
+              if (dot(x.u, n) <= cos_tol_) continue;
               best = int32_t(e);
+              break;
             }
           }
     return best;
@@ -136,7 +220,7 @@ class Accumulator {
 
   double cos_tol_, chord_, rho_tol_, cn_, cr_;
   std::vector<Acc> acc_;
-  std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
+  CellMap grid_;
 };
 
 // Patches within `rings` rings of patch s (s excluded), at most max_count,
