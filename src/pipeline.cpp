@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <tbb/task_arena.h>
+
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
@@ -106,7 +108,11 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
     if (sparse.region_of_face[f] >= 0) rof[f] = sparse.region_of_face[f];
     else if (dense.region_of_face[f] >= 0) rof[f] = ns + dense.region_of_face[f];
   }
-  typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse);
+  {
+    // Typing runs its independent per-region fits on TBB; --threads bounds it.
+    tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
+    arena.execute([&] { typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse); });
+  }
   out.stats.T_typing = seconds(t0);
 
   // Back to input units: fits, RMS, areas; region adjacency.

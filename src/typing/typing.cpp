@@ -8,6 +8,9 @@
 #include <numeric>
 #include <unordered_map>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "cadseg/fit.h"
 #include "cadseg/sparse.h"
 
@@ -23,12 +26,21 @@ struct Sample {
 
 Sample sampleFaces(const Mesh& m, const std::vector<uint32_t>& faces) {
   Sample s;
+  // Unique vertices in increasing id order, found with a per-thread slot
+  // array over the mesh's vertices (reset after use) instead of sorting
+  // every corner.
+  thread_local std::vector<uint32_t> slot;
+  if (slot.size() < m.positions.size()) slot.resize(m.positions.size(), kNone);
   std::vector<uint32_t> verts;
-  verts.reserve(3 * faces.size());
+  verts.reserve(faces.size() + 2);
   for (uint32_t f : faces)
-    for (uint32_t v : m.triangles[f]) verts.push_back(v);
+    for (uint32_t v : m.triangles[f])
+      if (slot[v] == kNone) {
+        slot[v] = 0;
+        verts.push_back(v);
+      }
   std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  for (size_t i = 0; i < verts.size(); ++i) slot[verts[i]] = uint32_t(i);
   s.pts.resize(verts.size());
   s.nrm.assign(verts.size(), Vec3{});
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -43,11 +55,9 @@ Sample sampleFaces(const Mesh& m, const std::vector<uint32_t>& faces) {
     const Vec3& a = m.corner(f, 0);
     const Vec3 n2 = cross(m.corner(f, 1) - a, m.corner(f, 2) - a);  // 2 x area x normal
     s.area += 0.5 * norm(n2);
-    for (uint32_t v : m.triangles[f]) {
-      const size_t i = size_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
-      s.nrm[i] += n2;
-    }
+    for (uint32_t v : m.triangles[f]) s.nrm[slot[v]] += n2;
   }
+  for (uint32_t v : verts) slot[v] = kNone;
   for (Vec3& n : s.nrm) n = normalized(n);
   return s;
 }
@@ -267,8 +277,12 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
-    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
-                                planeNormalsAgree(m, faces, fitPlane(s.pts)->prim.axis, p.plane_normal_deg))) {
+    auto planeFits = [&] {
+      if (s.pts.size() < 3) return false;
+      const auto pl = fitPlane(s.pts);
+      return pl && accepts(*pl, tol, p) && planeNormalsAgree(m, faces, pl->prim.axis, p.plane_normal_deg);
+    };
+    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg && !planeFits()) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
         if (auto f = fitType(hint.type, s, hint.axis); f && accepts(*f, tol, p)) return finish(*f);
@@ -300,20 +314,33 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
   std::vector<std::vector<uint32_t>> faces(nreg);
   for (uint32_t f = 0; f < nf; ++f)
     if (rof[f] >= 0) faces[rof[f]].push_back(f);
+  // Regions are typed independently (in parallel; results by index).
   std::vector<Region> typed(nreg);
-  for (int32_t r = 0; r < nreg; ++r) {
-    const int32_t o = origin[r];
-    const Primitive hint = size_t(o) < regions.size() ? regions[o].fit : Primitive{};
-    typed[r] = typeFaces(m, faces[r], p, hint);
-  }
+  tbb::parallel_for(tbb::blocked_range<int32_t>(0, nreg, 1), [&](const tbb::blocked_range<int32_t>& range) {
+    for (int32_t r = range.begin(); r < range.end(); ++r) {
+      const int32_t o = origin[r];
+      const Primitive hint = size_t(o) < regions.size() ? regions[o].fit : Primitive{};
+      typed[r] = typeFaces(m, faces[r], p, hint);
+    }
+  });
   // Freeform regions may hold several surfaces (small features meshed
   // densely): re-segment each alone and keep the split when a piece fits.
+  // Each region's split depends on its own faces only: computed in
+  // parallel, applied in region order.
   if (p.split_min_faces > 0) {
     const int32_t n0 = nreg;
-    for (int32_t r = 0; r < n0; ++r) {
-      if (typed[r].type != SurfaceType::Freeform || faces[r].size() < p.split_min_faces) continue;
+    struct Split {
+      bool apply = false;
+      std::vector<std::vector<uint32_t>> pieces;
+      std::vector<Region> tp;
+    };
+    std::vector<int32_t> cand;
+    for (int32_t r = 0; r < n0; ++r)
+      if (typed[r].type == SurfaceType::Freeform && faces[r].size() >= p.split_min_faces) cand.push_back(r);
+    std::vector<Split> splits(cand.size());
+    auto splitOne = [&](int32_t r, Split& out) {
       std::vector<std::vector<uint32_t>> pieces = splitBySparse(m, faces[r], sparse);
-      if (pieces.size() <= 1) continue;
+      if (pieces.size() <= 1) return;
       std::vector<Region> tp;
       for (const auto& pc : pieces) tp.push_back(typeFaces(m, pc, p));
       // A blend's grid quads are planar too: a plane piece is a true plane
@@ -338,7 +365,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         keep[i] = 1;
         any = true;
       }
-      if (!any) continue;
+      if (!any) return;
       {
         std::vector<std::vector<uint32_t>> kept;
         std::vector<Region> ktp;
@@ -362,6 +389,18 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         pieces = std::move(kept);
         tp = std::move(ktp);
       }
+      out.apply = true;
+      out.pieces = std::move(pieces);
+      out.tp = std::move(tp);
+    };
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, cand.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t c = range.begin(); c < range.end(); ++c) splitOne(cand[c], splits[c]);
+    });
+    for (size_t c = 0; c < cand.size(); ++c) {
+      if (!splits[c].apply) continue;
+      const int32_t r = cand[c];
+      std::vector<std::vector<uint32_t>>& pieces = splits[c].pieces;
+      std::vector<Region>& tp = splits[c].tp;
       for (size_t i = 0; i < pieces.size(); ++i) {
         int32_t id = r;
         if (i > 0) {
@@ -510,26 +549,32 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
   std::vector<int32_t> members(nreg, 0);
   for (int32_t r = 0; r < nreg; ++r)
     if (!faces[r].empty()) ++members[find(r)];
-  for (int32_t r = 0; r < nreg; ++r) {
-    if (faces[r].empty() || find(r) != r) continue;
-    Region& o = out[newid[r]];
-    if (members[r] == 1) {
-      std::vector<uint32_t> fs = std::move(o.faces);
-      o = typed[r];
-      o.faces = std::move(fs);
-    } else {
-      std::vector<uint32_t> fs = o.faces;
-      o = typeFaces(m, o.faces, p, prim[r]);
-      // Absorbed fragments may spoil the union's fit: the surface is still
-      // the one the largest member defined.
-      if (o.type == SurfaceType::Freeform && prim[r].type != SurfaceType::Freeform) {
-        o.type = prim[r].type;
-        o.fit = prim[r];
-        o.rms = evaluateFit(prim[r], sampleFaces(m, fs).pts).rms;
+  std::vector<int32_t> roots;
+  for (int32_t r = 0; r < nreg; ++r)
+    if (!faces[r].empty() && find(r) == r) roots.push_back(r);
+  // Roots are refitted independently (in parallel; each writes its own region).
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, roots.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t i = range.begin(); i < range.end(); ++i) {
+      const int32_t r = roots[i];
+      Region& o = out[newid[r]];
+      if (members[r] == 1) {
+        std::vector<uint32_t> fs = std::move(o.faces);
+        o = typed[r];
+        o.faces = std::move(fs);
+      } else {
+        std::vector<uint32_t> fs = o.faces;
+        o = typeFaces(m, o.faces, p, prim[r]);
+        // Absorbed fragments may spoil the union's fit: the surface is still
+        // the one the largest member defined.
+        if (o.type == SurfaceType::Freeform && prim[r].type != SurfaceType::Freeform) {
+          o.type = prim[r].type;
+          o.fit = prim[r];
+          o.rms = evaluateFit(prim[r], sampleFaces(m, fs).pts).rms;
+        }
       }
+      o.id = uint32_t(newid[r]);
     }
-    o.id = uint32_t(newid[r]);
-  }
+  });
   rof = std::move(rof2);
   regions = std::move(out);
 }
