@@ -128,18 +128,26 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
   UnionFind uf(modes.size());
   {
     const dense::PointIndex<4> index(scaled);
-    std::vector<uint32_t> hits;
     const double m = params.mode_merge;
-    for (size_t s = 0; s < modes.size(); ++s) {
-      index.radius(scaled[s], m * std::sqrt(2.0), hits);
-      for (uint32_t t : hits) {
-        if (t == s) continue;
-        const double dg = std::sqrt((scaled[s][0] - scaled[t][0]) * (scaled[s][0] - scaled[t][0]) +
-                                    (scaled[s][1] - scaled[t][1]) * (scaled[s][1] - scaled[t][1]) +
-                                    (scaled[s][2] - scaled[t][2]) * (scaled[s][2] - scaled[t][2]));
-        if (dg <= m && std::abs(scaled[s][3] - scaled[t][3]) <= m) uf.unite(static_cast<uint32_t>(s), t);
+    // Neighbour queries in parallel (each seed's list by index); the unions
+    // after, in seed order. (The components do not depend on that order.)
+    std::vector<std::vector<uint32_t>> links(modes.size());
+    auto query = [&](const tbb::blocked_range<size_t>& range) {
+      std::vector<uint32_t> hits;
+      for (size_t s = range.begin(); s < range.end(); ++s) {
+        index.radius(scaled[s], m * std::sqrt(2.0), hits);
+        for (uint32_t t : hits) {
+          if (t == s) continue;
+          const double dg = std::sqrt((scaled[s][0] - scaled[t][0]) * (scaled[s][0] - scaled[t][0]) +
+                                      (scaled[s][1] - scaled[t][1]) * (scaled[s][1] - scaled[t][1]) +
+                                      (scaled[s][2] - scaled[t][2]) * (scaled[s][2] - scaled[t][2]));
+          if (dg <= m && std::abs(scaled[s][3] - scaled[t][3]) <= m) links[s].push_back(t);
+        }
       }
-    }
+    };
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, modes.size(), 256), query); });
+    for (size_t s = 0; s < modes.size(); ++s)
+      for (uint32_t t : links[s]) uf.unite(static_cast<uint32_t>(s), t);
   }
   // Number clusters by first point.
   std::vector<int32_t> label_of_root(modes.size(), -1);

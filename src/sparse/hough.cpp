@@ -351,6 +351,9 @@ std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, c
     for (uint32_t q = 0; q < N; ++q) addSeed(q);
 
   std::vector<uint32_t> pts;
+  // Votes each accumulator entry gained in the current burst (zeroed
+  // through the touched list).
+  std::vector<uint32_t> gained, gained_touched;
   while (act.size() >= min_pts) {
     acc.clear();
     for (uint32_t q : exhausted_list)
@@ -391,14 +394,19 @@ std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, c
       const double triples = double(local.size()) * double(local.size() - 1) * double(local.size() - 2) / 6.0;
       const double focus_votes = std::max(0.05 * count, 3.0 * count / std::max(1.0, triples));
       for (uint32_t rep = 0; rep <= (burst ? prm.local_focus : 0) && accepted < 0 && s < cap; ++rep) {
-        std::unordered_map<uint32_t, uint32_t> gained;
+        for (uint32_t e : gained_touched) gained[e] = 0;
+        gained_touched.clear();
         uint32_t top = 0;
         bool stop = false;
         for (uint32_t b = 0; b < count && s < cap; ++b) {
           ++s;
           const int32_t e = sampleFrom(burst ? local : act);
           if (e < 0) continue;
-          if (burst) top = std::max(top, ++gained[uint32_t(e)]);
+          if (burst) {
+            if (size_t(e) >= gained.size()) gained.resize(std::max<size_t>(2 * gained.size(), size_t(e) + 1), 0);
+            if (gained[e] == 0) gained_touched.push_back(uint32_t(e));
+            top = std::max(top, ++gained[e]);
+          }
           if (acc.entries()[e].k <= prm.accept_votes) continue;
           const Acc& x = acc.entries()[e];
           fresh = onPlane(normalized(x.n), x.rho, pts);
