@@ -80,7 +80,10 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   // §4: planes, cylinders, cones (and dense faces glued to planar patches).
   report("sparse", 0.1);
   t0 = std::chrono::steady_clock::now();
-  SparseResult sparse = segmentSparse(s, adj, split.dense, params.sparse);
+  // Fits inside run on TBB; --threads bounds them (as for typing below).
+  tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
+  SparseResult sparse;
+  arena.execute([&] { sparse = segmentSparse(s, adj, split.dense, params.sparse); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
 
@@ -108,11 +111,8 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
     if (sparse.region_of_face[f] >= 0) rof[f] = sparse.region_of_face[f];
     else if (dense.region_of_face[f] >= 0) rof[f] = ns + dense.region_of_face[f];
   }
-  {
-    // Typing runs its independent per-region fits on TBB; --threads bounds it.
-    tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
-    arena.execute([&] { typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse); });
-  }
+  // Typing runs its independent per-region fits on TBB.
+  arena.execute([&] { typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse); });
   out.stats.T_typing = seconds(t0);
 
   // Back to input units: fits, RMS, areas; region adjacency.

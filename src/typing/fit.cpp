@@ -10,6 +10,9 @@
 // the data, the radius there and the slope tan(half-angle), so that a cone of
 // nearly zero half-angle stays well conditioned. Every result is checked for
 // finiteness; std::nullopt when undetermined.
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -174,6 +177,36 @@ std::vector<Vec3> axisCandidates(const std::vector<Vec3>& pts, const std::vector
   return c;
 }
 
+// One axis candidate's fit and the scale of its "exact already" test.
+struct AxisFit {
+  FitResult fit;
+  double scale;
+};
+
+// The best fit over the axis candidates, taken in order; stops at the first
+// exact one (rms <= 1e-9 (1 + scale)). With more than one thread the
+// candidates are fitted at once and the same sequential rule picks among
+// the results (each candidate's fit is independent of the others).
+template <class TryAxis>
+std::optional<FitResult> bestOverAxes(const std::vector<Vec3>& cands, TryAxis&& tryAxis) {
+  std::optional<FitResult> best;
+  auto take = [&](const std::optional<AxisFit>& f) {
+    if (!f) return false;
+    if (!best || f->fit.rms < best->rms) best = f->fit;
+    return best->rms <= 1e-9 * (1.0 + f->scale);  // exact already
+  };
+  if (cands.size() > 1 && tbb::this_task_arena::max_concurrency() > 1) {
+    std::vector<std::optional<AxisFit>> fits(cands.size());
+    tbb::parallel_for(size_t(0), cands.size(), [&](size_t i) { fits[i] = tryAxis(cands[i]); });
+    for (const auto& f : fits)
+      if (take(f)) break;
+  } else {
+    for (const Vec3& a0 : cands)
+      if (take(tryAxis(a0))) break;
+  }
+  return best;
+}
+
 // Axis a0 perturbed by (x0, x1) in its tangent plane.
 Vec3 perturbedAxis(const Vec3& a0, const Vec3& e1, const Vec3& e2, double x0, double x1) {
   return normalized(a0 + e1 * x0 + e2 * x1);
@@ -217,13 +250,13 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
   subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
-  for (const Vec3& a0 : axisCandidates(pts, normals, axis_hint, false)) {
+  auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
     Vec3 e1, e2;
     basis(a0, e1, e2);
     std::vector<double> u(pts.size()), v(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
     double cu, cv, r;
-    if (!fitCircle2(u, v, cu, cv, r)) continue;
+    if (!fitCircle2(u, v, cu, cv, r)) return std::nullopt;
     // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius].
     Vec3 A0 = a0, B1 = e1, B2 = e2, C0 = c0 + e1 * cu + e2 * cv;
     VectorXd x(5);
@@ -253,11 +286,10 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
     // Axis point: the foot of the data centroid on the axis.
     pr.point = c + pr.axis * dot(c0 - c, pr.axis);
     pr.radius = std::fabs(x(4));
-    if (!finite(pr) || norm2(pr.axis) == 0 || !(pr.radius > 0)) continue;
-    FitResult fr = evaluateFit(pr, pts_in);
-    if (!best || fr.rms < best->rms) best = fr;
-    if (best->rms <= 1e-9 * (1.0 + pr.radius)) break;  // exact already
-  }
+    if (!finite(pr) || norm2(pr.axis) == 0 || !(pr.radius > 0)) return std::nullopt;
+    return AxisFit{evaluateFit(pr, pts_in), pr.radius};
+  };
+  best = bestOverAxes(axisCandidates(pts, normals, axis_hint, false), tryAxis);
   return best;
 }
 
@@ -268,13 +300,13 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
   subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
-  for (const Vec3& a0 : axisCandidates(pts, normals, axis_hint, true)) {
+  auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
     Vec3 e1, e2;
     basis(a0, e1, e2);
     std::vector<double> u(pts.size()), v(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
     double cu, cv, r;
-    if (!fitCircle2(u, v, cu, cv, r)) continue;
+    if (!fitCircle2(u, v, cu, cv, r)) return std::nullopt;
     Vec3 C0 = c0 + e1 * cu + e2 * cv;
     // Linear fit of radial distance d against height h: d = r0 + t h.
     double sh = 0, sd = 0, shh = 0, shd = 0;
@@ -316,17 +348,16 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
     const Vec3 c = C0 + B1 * x(2) + B2 * x(3);
     const double r0f = x(4), tf = x(5);
     // A cone needs a real slope; a zero slope is a cylinder (undetermined apex).
-    if (!(std::fabs(tf) > 1e-9) || !std::isfinite(tf) || !std::isfinite(r0f)) continue;
+    if (!(std::fabs(tf) > 1e-9) || !std::isfinite(tf) || !std::isfinite(r0f)) return std::nullopt;
     Primitive pr;
     pr.type = SurfaceType::Cone;
     pr.point = c - a * (r0f / tf);
     pr.axis = tf > 0 ? a : -a;
     pr.angle = std::atan(std::fabs(tf));
-    if (!finite(pr) || norm2(pr.axis) == 0) continue;
-    FitResult fr = evaluateFit(pr, pts_in);
-    if (!best || fr.rms < best->rms) best = fr;
-    if (best->rms <= 1e-9 * (1.0 + r)) break;  // exact already
-  }
+    if (!finite(pr) || norm2(pr.axis) == 0) return std::nullopt;
+    return AxisFit{evaluateFit(pr, pts_in), r};
+  };
+  best = bestOverAxes(axisCandidates(pts, normals, axis_hint, true), tryAxis);
   return best;
 }
 
