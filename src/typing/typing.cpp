@@ -157,11 +157,24 @@ std::vector<int32_t> bodyPieces(const Mesh& m, const Adjacency& adj, std::vector
       if (towards[x.second] != towards[y.second]) return towards[x.second] < towards[y.second];
       return x.second < y.second;
     });
-    std::vector<uint32_t> pos(k);
-    for (uint32_t r = 0; r < k; ++r) pos[around[r].second] = r;
+    // Stacks: runs of faces at one angle facing the same way (identical
+    // copies of a face, as duplicated bodies give). A face continues into the
+    // face of the same rank in the neighbouring stack, so copy k stays with
+    // copy k.
+    std::vector<uint32_t> stack_of(k), rank(k), first;
+    for (uint32_t r = 0; r < k; ++r) {
+      const bool same = r > 0 && std::fabs(around[r].first - around[r - 1].first) <= 1e-9 &&
+                        towards[around[r].second] == towards[around[r - 1].second];
+      if (!same) first.push_back(r);
+      stack_of[around[r].second] = uint32_t(first.size() - 1);
+      rank[around[r].second] = r - first.back();
+    }
+    const uint32_t ns = uint32_t(first.size());
+    auto stackSize = [&](uint32_t st) { return (st + 1 < ns ? first[st + 1] : k) - first[st]; };
     auto choice = [&](uint32_t i) {
-      const uint32_t r = pos[i];
-      return around[(r + (towards[i] > 0 ? 1 : k - 1)) % k].second;
+      const uint32_t st = (stack_of[i] + (towards[i] > 0 ? 1 : ns - 1)) % ns;
+      const uint32_t rk = std::min(rank[i], stackSize(st) - 1);
+      return around[first[st] + rk].second;
     };
     for (uint32_t i = 0; i < k; ++i) {
       const uint32_t j = choice(i);
