@@ -89,6 +89,10 @@ void visitParams(P& p, V&& v) {
     "typing: largest union tried by --merge-refit");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
     "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
+  v("typing", "curved_normal_deg", "--curved-normal-deg", p.typing.curved_normal_deg,
+    "typing: a curved fit needs the face normals within this mean angle of its normals (degrees)");
+  v("typing", "plane_sharp_deg", "--plane-sharp-deg", p.typing.plane_sharp_deg,
+    "typing: ...or a plane piece with half its boundary sharper than this (degrees)");
   v("typing", "split_min_faces", "--split-min-faces", p.typing.split_min_faces,
     "typing: freeform regions with at least this many faces are re-segmented by §4 (0 = off)");
   v("typing", "plane_area_ratio", "--plane-area-ratio", p.typing.plane_area_ratio,

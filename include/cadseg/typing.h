@@ -46,6 +46,9 @@ struct TypingParams {
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
   // flat (a chord plane), not part of the curved surface.
   double max_facet_span_deg = 40.0;
+  // A curved primitive also needs the faces' normals within this mean angle
+  // (degrees, area weighted) of its normal at their centroids.
+  double curved_normal_deg = 15.0;
   // Regions that fit nothing (freeform) with at least this many faces are
   // re-segmented on their own by §4's Algorithm 1; the pieces that fit a
   // primitive are kept (0 disables).
@@ -54,6 +57,9 @@ struct TypingParams {
   // this times the largest neighbouring face of the region (paper §4.3's
   // α_area rule: a blend's grid quads are planar too).
   double plane_area_ratio = 5.0;
+  // ...or when at least half its boundary within the region is sharper than
+  // this dihedral angle (degrees; the paper's α_angle).
+  double plane_sharp_deg = 20.0;
 };
 
 // Refits and types every region (scaled frame), merges same-surface

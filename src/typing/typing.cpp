@@ -104,6 +104,22 @@ double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
   return worst * 180.0 / M_PI;
 }
 
+// Area-weighted mean angle (degrees) between the faces' normals and the
+// primitive's normal at their centroids. Vertices alone can lie on a wrong
+// surface (both rims of a closed cylinder lie on one sphere); facets of the
+// right surface deviate only by their chord angle.
+double meanNormalDeviation(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr) {
+  double wsum = 0, asum = 0;
+  for (uint32_t f : faces) {
+    const double a = faceArea(m, f);
+    if (a <= 0) continue;
+    const double c = std::min(1.0, std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f)))));
+    wsum += a * std::acos(c);
+    asum += a;
+  }
+  return asum > 0 ? wsum / asum * 180.0 / M_PI : 0.0;
+}
+
 std::optional<FitResult> fitType(SurfaceType t, const Sample& s, const Vec3& axis_hint) {
   switch (t) {
     case SurfaceType::Plane: return fitPlane(s.pts);
@@ -280,7 +296,8 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
-    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
+    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg &&
+        meanNormalDeviation(m, faces, hint) <= p.curved_normal_deg && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
                                 planeNormalsAgree(m, faces, fitPlane(s.pts)->prim.axis, p.plane_normal_deg))) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
@@ -295,6 +312,7 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
     if (!f || !accepts(*f, tol, p)) continue;
     if (t == SurfaceType::Plane && !planeNormalsAgree(m, faces, f->prim.axis, p.plane_normal_deg)) continue;
     if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) continue;
+    if (t != SurfaceType::Plane && meanNormalDeviation(m, faces, f->prim) > p.curved_normal_deg) continue;
     return finish(*f);
   }
   r.type = SurfaceType::Freeform;
@@ -341,12 +359,20 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       for (size_t i = 0; i < pieces.size(); ++i) {
         if (tp[i].type == SurfaceType::Freeform) continue;
         if (tp[i].type == SurfaceType::Plane) {
-          double nb = 0;
+          // ...or when most of its boundary inside the region is a sharp
+          // edge (the box's faces), which a blend's quads never have.
+          double nb = 0, blen = 0, sharp = 0;
+          const double cs = std::cos(p.plane_sharp_deg * M_PI / 180.0);
           for (uint32_t f : pieces[i])
-            adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
-              if (piece_of[g] >= 0 && piece_of[g] != int32_t(i)) nb = std::max(nb, faceArea(m, g));
+            adj.forEachNeighbour(f, [&](uint32_t g, uint32_t hf, uint32_t) {
+              if (piece_of[g] < 0 || piece_of[g] == int32_t(i)) return;
+              nb = std::max(nb, faceArea(m, g));
+              const Tri& t = m.triangles[f];
+              const double l = norm(m.positions[t[(hf % 3 + 1) % 3]] - m.positions[t[hf % 3]]);
+              blen += l;
+              if (dot(faceNormal(m, f), faceNormal(m, g)) < cs) sharp += l;
             });
-          if (tp[i].area <= p.plane_area_ratio * nb) continue;
+          if (tp[i].area <= p.plane_area_ratio * nb && !(blen > 0 && sharp >= 0.5 * blen)) continue;
         }
         keep[i] = 1;
         any = true;

@@ -1,0 +1,99 @@
+// Region typing and clean-up (src/typing/typing.cpp) on fixtures with
+// known answers.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/synth.h"
+#include "cadseg/typing.h"
+#include "test_util.h"
+
+using namespace cadseg;
+
+namespace {
+
+// Runs typing with every face in one region; returns the regions.
+std::vector<Region> typeAll(const Mesh& mesh, std::vector<int32_t>* rof_out = nullptr) {
+  const Mesh s = normalized(mesh);
+  const Adjacency adj = buildAdjacency(s);
+  std::vector<int32_t> rof(s.numFaces(), 0);
+  std::vector<Region> regions(1);
+  typeAndMergeRegions(s, adj, rof, regions);
+  if (rof_out) *rof_out = rof;
+  return regions;
+}
+
+std::multiset<SurfaceType> types(const std::vector<Region>& rs) {
+  std::multiset<SurfaceType> t;
+  for (const Region& r : rs) t.insert(r.type);
+  return t;
+}
+
+}  // namespace
+
+TEST(Typing, OneRegionBoxSplitsIntoSixPlanes) {
+  const auto rs = typeAll(box().mesh);
+  ASSERT_EQ(rs.size(), 6u);
+  for (const Region& r : rs) {
+    EXPECT_EQ(r.type, SurfaceType::Plane);
+    EXPECT_EQ(r.faces.size(), 2u);
+  }
+}
+
+TEST(Typing, OneRegionCylinderSplitsIntoCylinderAndCaps) {
+  const auto rs = typeAll(cylinder(20, 40, 64).mesh);
+  EXPECT_EQ(types(rs), (std::multiset<SurfaceType>{SurfaceType::Plane, SurfaceType::Plane, SurfaceType::Cylinder}));
+  for (const Region& r : rs)
+    if (r.type == SurfaceType::Cylinder) {
+      EXPECT_NEAR(r.fit.radius, 20.0 / 40.0, 1e-6);  // scaled frame: longest edge 40
+    }
+}
+
+TEST(Typing, KeepsAFittingRegionWhole) {
+  // A sphere given as one region stays one sphere (no split into planes).
+  const auto rs = typeAll(sphere(10).mesh);
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_EQ(rs[0].type, SurfaceType::Sphere);
+}
+
+TEST(Typing, DuplicatedBodiesStayApart) {
+  // Two identical copies of a box (an assembly with a duplicated part):
+  // every edge is shared by four faces; regions must not span the copies.
+  Mesh m = box().mesh;
+  const size_t nf = m.numFaces();
+  for (size_t f = 0; f < nf; ++f) m.triangles.push_back(m.triangles[f]);
+  std::vector<int32_t> rof;
+  const auto rs = typeAll(m, &rof);
+  EXPECT_EQ(rs.size(), 12u);
+  for (size_t f = 0; f < nf; ++f) EXPECT_NE(rof[f], rof[f + nf]) << "face " << f;
+}
+
+TEST(Typing, TouchingBoxesKeepTheirOwnFaces) {
+  // Two boxes side by side sharing one face (coincident, opposite normals).
+  Mesh a = box(10, 10, 10).mesh, b = a;
+  for (Vec3& p : b.positions) p.x += 10;
+  Mesh m = a;
+  const uint32_t off = uint32_t(m.positions.size());
+  m.positions.insert(m.positions.end(), b.positions.begin(), b.positions.end());
+  for (Tri t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  // Weld the shared face's vertices exactly.
+  Mesh w;
+  {
+    std::vector<uint32_t> map(m.positions.size());
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      size_t j = 0;
+      while (j < w.positions.size() && !(w.positions[j] == m.positions[i])) ++j;
+      if (j == w.positions.size()) w.positions.push_back(m.positions[i]);
+      map[i] = uint32_t(j);
+    }
+    for (Tri t : m.triangles) w.triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
+  }
+  std::vector<int32_t> rof;
+  const auto rs = typeAll(w, &rof);
+  // Each box keeps its six planes; coplanar sides of the two boxes are not
+  // merged across the seam.
+  EXPECT_EQ(rs.size(), 12u);
+  for (size_t f = 0; f < a.numFaces(); ++f)
+    for (size_t g = a.numFaces(); g < w.numFaces(); ++g) EXPECT_NE(rof[f], rof[g]);
+}
