@@ -87,6 +87,10 @@ void visitParams(P& p, V&& v) {
     "typing: merge adjacent curved regions when one primitive fits their union");
   v("typing", "merge_refit_max_faces", "--merge-refit-max-faces", p.typing.merge_refit_max_faces,
     "typing: largest union tried by --merge-refit");
+  v("typing", "merge_refit_blends_only", nullptr, p.typing.merge_refit_blends_only,
+    "typing: union refits only accept a torus or a sphere");
+  v("typing", "merge_coaxial_rows", "--merge-coaxial-rows", p.typing.merge_coaxial_rows,
+    "typing: try coaxial cone/torus neighbours as one torus or sphere");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
     "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
   v("typing", "curved_normal_deg", "--curved-normal-deg", p.typing.curved_normal_deg,

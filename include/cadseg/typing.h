@@ -42,6 +42,13 @@ struct TypingParams {
   // tried (cost).
   bool merge_refit = false;  // measured: lowers seg_miou on real (0.872 -> 0.835) and synth
   uint32_t merge_refit_max_faces = 20000;
+  // ...only when the union is a torus or a sphere (blends that §4 sees as
+  // rows of cones and cylinders).
+  bool merge_refit_blends_only = true;
+  // Coaxial neighbours of which one is a cone or torus are tried as one
+  // torus or sphere even with merge_refit off: §4 sees a torus's grid rows
+  // as cones (two coaxial circles always lie on a cone).
+  bool merge_coaxial_rows = false;  // measured: real 0.906 -> 0.898, synth 0.921 -> 0.912
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
   // flat (a chord plane), not part of the curved surface.

@@ -104,6 +104,19 @@ double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
   return worst * 180.0 / M_PI;
 }
 
+// Two axial primitives (cylinder, cone, torus) on one axis line: within
+// 1 degree and 1e-3 (scaled frame) of each other.
+bool coaxial(const Primitive& a, const Primitive& b) {
+  auto axial = [](const Primitive& q) {
+    return q.type == SurfaceType::Cylinder || q.type == SurfaceType::Cone || q.type == SurfaceType::Torus;
+  };
+  if (!axial(a) || !axial(b)) return false;
+  const Vec3 da = normalized(a.axis), db = normalized(b.axis);
+  if (std::fabs(dot(da, db)) < std::cos(M_PI / 180.0)) return false;
+  const Vec3 v = b.point - a.point;
+  return norm(v - da * dot(v, da)) < 1e-3;
+}
+
 // Area-weighted mean angle (degrees) between the faces' normals and the
 // primitive's normal at their centroids. Vertices alone can lie on a wrong
 // surface (both rims of a closed cylinder lie on one sphere); facets of the
@@ -502,13 +515,17 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         }
         // 2. Two curved (or freeform) pieces whose union fits one curved
         //    primitive: rows of a torus found as cones, halves of a cylinder.
-        if (p.merge_refit && (curved_b || pb.type == SurfaceType::Freeform) &&
+        const bool rows = p.merge_coaxial_rows && coaxial(pb, ps) &&
+                          (pb.type == SurfaceType::Cone || ps.type == SurfaceType::Cone || pb.type == SurfaceType::Torus ||
+                           ps.type == SurfaceType::Torus);
+        if ((p.merge_refit || rows) && (curved_b || pb.type == SurfaceType::Freeform) &&
             (curved_s || ps.type == SurfaceType::Freeform) && (curved_b || curved_s) &&
             gfaces[big].size() + gfaces[small].size() <= p.merge_refit_max_faces) {
           std::vector<uint32_t> uf = gfaces[big];
           uf.insert(uf.end(), gfaces[small].begin(), gfaces[small].end());
           const Region u = typeFaces(m, uf, p, curved_b ? pb : ps);
           if (u.type == SurfaceType::Plane || u.type == SurfaceType::Freeform) continue;
+          if (p.merge_refit_blends_only && u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) continue;
           unite(small, big);
           prim[big] = u.fit;
           changed = true;
