@@ -18,4 +18,7 @@ target_compile_definitions(cadseg_tests PRIVATE
   CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}"
   CADSEG_BINARY="$<TARGET_FILE:cadseg_cli>")
 add_dependencies(cadseg_tests cadseg_cli)
+if(CADSEG_SANITIZE)
+  target_compile_definitions(cadseg_tests PRIVATE CADSEG_SANITIZED=1)  # timing bars do not apply
+endif()
 gtest_discover_tests(cadseg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

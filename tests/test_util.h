@@ -49,6 +49,15 @@ inline int runCommand(const std::string& cmd, std::string* output = nullptr) {
 
 inline std::string cadsegBinary() { return CADSEG_BINARY; }
 
+// True in sanitizer builds (-DCADSEG_SANITIZE=ON), where timing bars do not apply.
+inline bool sanitized() {
+#ifdef CADSEG_SANITIZED
+  return true;
+#else
+  return false;
+#endif
+}
+
 // Two triangles forming a unit square in z = 0.
 inline Mesh unitSquare() {
   Mesh m;

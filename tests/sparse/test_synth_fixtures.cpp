@@ -3,6 +3,8 @@
 // way score.py's seg_miou counts), cone half-angles, scale and determinism.
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include <ctime>
 #include <cmath>
 #include <map>
@@ -142,7 +144,8 @@ TEST(SparseSynth, ScalePlateThousandHoles) {
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 1000u);
   EXPECT_EQ(count(x.r, SurfaceType::Cone), 200u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
-  EXPECT_LT(x.seconds, 1.0);
+  // The time bar holds for optimised builds; sanitizers slow code 2-10x.
+  if (!test::sanitized()) EXPECT_LT(x.seconds, 1.0);
 }
 
 TEST(SparseSynth, ThreeHundredAxes) {
@@ -150,7 +153,8 @@ TEST(SparseSynth, ThreeHundredAxes) {
   const SparseRun x = runFixture(fx);
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 300u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
-  EXPECT_LT(x.seconds, 1.0);
+  // The time bar holds for optimised builds; sanitizers slow code 2-10x.
+  if (!test::sanitized()) EXPECT_LT(x.seconds, 1.0);
 }
 
 TEST(SparseSynth, DeterministicAndSeedIndependent) {
