@@ -36,19 +36,6 @@ using namespace sparse_detail;
 
 namespace {
 
-struct DSU {
-  std::vector<uint32_t> p;
-  explicit DSU(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (a < b) p[b] = a; else p[a] = b;
-  }
-};
 
 struct Ctx {
   const Mesh& mesh;

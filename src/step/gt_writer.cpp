@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cadseg/segmentation.h"
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/step.h"
@@ -12,17 +13,6 @@
 namespace cadseg {
 namespace {
 
-const char* typeName(SurfaceType t) {
-  switch (t) {
-    case SurfaceType::Plane: return "plane";
-    case SurfaceType::Cylinder: return "cylinder";
-    case SurfaceType::Cone: return "cone";
-    case SurfaceType::Sphere: return "sphere";
-    case SurfaceType::Torus: return "torus";
-    case SurfaceType::Freeform: return "freeform";
-  }
-  return "freeform";
-}
 
 // 12 significant digits, integers without a fraction, no negative zero.
 std::string num(double x) {
@@ -97,7 +87,7 @@ std::string encodeGtText(const TessellateResult& r) {
   for (size_t t = 0; t < r.segment.size(); ++t) {
     o += std::to_string(r.segment[t]);
     o += ' ';
-    o += typeName(r.type[t]);
+    o += toString(r.type[t]);
     o += ' ';
     o += std::to_string(r.brep_face[t]);
     o += '\n';
@@ -131,7 +121,7 @@ std::string encodeGtJson(const TessellateResult& r) {
   for (size_t i = 0; i < r.segments.size(); ++i) {
     const StepSegment& s = r.segments[i];
     o += i ? ",\n    " : "\n    ";
-    o += "{\"id\": " + std::to_string(s.id) + ", \"type\": " + quoted(typeName(s.type)) +
+    o += "{\"id\": " + std::to_string(s.id) + ", \"type\": " + quoted(toString(s.type)) +
          ", \"occt_type\": " + quoted(s.occt_type);
     if (s.recognized) o += ", \"recognized\": true";
     o += ", \"faces\": " + intList(s.faces) + ", \"triangles\": " + std::to_string(s.triangles) +

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cadseg/segmentation.h"
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/synth.h"
@@ -11,17 +12,6 @@ namespace cadseg {
 
 namespace {
 
-const char* typeName(SurfaceType t) {
-  switch (t) {
-    case SurfaceType::Plane: return "plane";
-    case SurfaceType::Cylinder: return "cylinder";
-    case SurfaceType::Cone: return "cone";
-    case SurfaceType::Sphere: return "sphere";
-    case SurfaceType::Torus: return "torus";
-    case SurfaceType::Freeform: return "freeform";
-  }
-  return "freeform";
-}
 
 PlateParams platePreset(int csk, int cbore, int boss) {
   PlateParams p;
@@ -126,7 +116,7 @@ std::string encodeGroundTruth(const Fixture& f) {
   out.reserve(f.segment.size() * 16);
   char buf[64];
   for (size_t i = 0; i < f.segment.size(); ++i) {
-    const int n = std::snprintf(buf, sizeof buf, "%d %s %u\n", f.segment[i], typeName(f.type[i]), f.brep_face[i]);
+    const int n = std::snprintf(buf, sizeof buf, "%d %s %u\n", f.segment[i], toString(f.type[i]), f.brep_face[i]);
     out.append(buf, static_cast<size_t>(n));
   }
   return out;
