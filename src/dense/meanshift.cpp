@@ -9,6 +9,7 @@
 // (WindowSumTree): exact for the paper's kernel. The number of trajectories
 // is capped (MeanShiftParams::max_seeds, binning documented there); below
 // the cap every point runs its own trajectory as in the paper.
+#include "mesh/union_find.h"
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -27,19 +28,6 @@ namespace cadseg {
 
 namespace {
 
-struct UnionFind {
-  std::vector<uint32_t> p;
-  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a); b = find(b);
-    if (a == b) return;
-    if (a < b) p[b] = a; else p[a] = b;  // smaller root: deterministic
-  }
-};
 
 }  // namespace
 

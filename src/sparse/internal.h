@@ -1,5 +1,6 @@
 // Internals shared by the §4 sparse-region files (not public API).
 #pragma once
+#include "mesh/union_find.h"
 #include <numeric>
 #include <cstdint>
 #include <functional>
@@ -12,21 +13,6 @@
 
 namespace cadseg::sparse_detail {
 
-// Union-find over ids; keeps the smaller root, so results do not depend
-// on the order of unions.
-struct DSU {
-  std::vector<uint32_t> p;
-  explicit DSU(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (a < b) p[b] = a; else p[a] = b;
-  }
-};
 
 // §4.1 planar patches.
 struct Patches {

@@ -43,7 +43,7 @@ std::vector<CurvedGroup> mergeCircle(const Patches& P, const GaussPlane& plane, 
       auto it = local.find(q);
       return it == local.end() ? -1 : int32_t(it->second);
     };
-    DSU dsu(cand.size());
+    UnionFind dsu(cand.size());
     auto angleOk = [&](uint32_t a, uint32_t b) { return dot(P.normal[a], P.normal[b]) > cos_angle; };
     for (uint32_t i = 0; i < cand.size(); ++i) {
       const uint32_t a = cand[i];

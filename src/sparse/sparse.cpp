@@ -245,7 +245,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
     // patches left as planes, adjacent under the §4.3 angle and area rules,
     // with their Gauss plane fitted by least squares, checked like a group.
     const double cos_angle = std::cos(prm.alpha_angle_deg * M_PI / 180.0);
-    DSU dsu(P.size());
+    UnionFind dsu(P.size());
     for (uint32_t a = 0; a < P.size(); ++a) {
       if (curved[a]) continue;
       for (uint32_t b : P.nbrs[a]) {
@@ -342,7 +342,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const std::ve
 
   // Plane regions: every patch in no curved region; coplanar neighbours joined.
   {
-    DSU dsu(P.size());
+    UnionFind dsu(P.size());
     const double cos_coplanar = std::cos(prm.coplanar_angle_deg * M_PI / 180.0);
     if (prm.merge_coplanar) {
       std::vector<FitResult> pf(P.size());

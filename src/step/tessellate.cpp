@@ -1,6 +1,7 @@
 // STEP -> labelled triangle mesh with Open CASCADE (issue 7; data/README.md
 // "How the ground truth was made"). Not part of the paper: this makes the
 // ground truth the paper's evaluation needs from any user's own parts.
+#include "mesh/union_find.h"
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
@@ -264,18 +265,6 @@ bool sameSurface(const Primitive& a, const Primitive& b, double tol) {
   return false;
 }
 
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellateParams& params, TessellateResult r) {
   TopTools_IndexedMapOfShape faceMap, solidMap;

@@ -309,9 +309,10 @@ Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const Typing
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
+    const std::optional<FitResult> flat = s.pts.size() >= 3 ? fitPlane(s.pts) : std::nullopt;
+    const bool is_plane = flat && accepts(*flat, tol, p) && planeNormalsAgree(m, faces, flat->prim.axis, p.plane_normal_deg);
     if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg &&
-        meanNormalDeviation(m, faces, hint) <= p.curved_normal_deg && !(s.pts.size() >= 3 && fitPlane(s.pts) && accepts(*fitPlane(s.pts), tol, p) &&
-                                planeNormalsAgree(m, faces, fitPlane(s.pts)->prim.axis, p.plane_normal_deg))) {
+        meanNormalDeviation(m, faces, hint) <= p.curved_normal_deg && !is_plane) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
         if (auto f = fitType(hint.type, s, hint.axis); f && accepts(*f, tol, p)) return finish(*f);
