@@ -91,6 +91,16 @@ void visitParams(P& p, V&& v) {
     "typing: union refits only accept a torus or a sphere");
   v("typing", "merge_coaxial_rows", "--merge-coaxial-rows", p.typing.merge_coaxial_rows,
     "typing: try coaxial cone/torus neighbours as one torus or sphere");
+  v("typing", "row_turn_deg", "--row-turn-deg", p.typing.row_turn_deg,
+    "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
+  v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
+    "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
+  v("typing", "facet_chain_min", "--facet-chain-min", p.typing.facet_chain_min,
+    "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
+  v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,
+    "typing: a plane region of at most this many faces counts as a facet");
+  v("typing", "facet_turn_deg", nullptr, p.typing.facet_turn_deg,
+    "typing: facets chain across boundaries turning less than this (degrees; the paper's alpha_angle)");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
     "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
   v("typing", "curved_normal_deg", "--curved-normal-deg", p.typing.curved_normal_deg,

@@ -45,10 +45,27 @@ struct TypingParams {
   // ...only when the union is a torus or a sphere (blends that §4 sees as
   // rows of cones and cylinders).
   bool merge_refit_blends_only = true;
-  // Coaxial neighbours of which one is a cone or torus are tried as one
-  // torus or sphere even with merge_refit off: §4 sees a torus's grid rows
-  // as cones (two coaxial circles always lie on a cone).
-  bool merge_coaxial_rows = false;  // measured: real 0.906 -> 0.898, synth 0.921 -> 0.912
+  // Chains of smooth coaxial cone neighbours (at least three rows) are tried
+  // as one torus or sphere even with merge_refit off: §4 sees a torus's grid
+  // rows as cones (two coaxial circles always lie on a cone, three on a
+  // torus). Measured (seg_miou, default parameters otherwise): real 0.9062 ->
+  // 0.9068, synth 0.9205 -> 0.9224, genuine unchanged; the §5 fixture's boss
+  // fillet becomes one torus (IoU 0.27 -> 1.0).
+  bool merge_coaxial_rows = true;
+  // ...and only across a boundary whose mean dihedral angle (degrees) is at
+  // most this: a torus's rows turn by one chord angle (OCCT: at most 0.5 rad),
+  // a countersink's cone meets its hole's cylinder at a crease (45 degrees).
+  double row_turn_deg = 30.0;
+  // ...and only when the torus (or sphere) fits the chain's vertices to an
+  // RMS of at most this times the chain's size (exact up to float noise).
+  double row_fit_rel_tol = 1e-5;
+  // Chains of at least facet_chain_min plane regions of at most
+  // facet_max_faces faces, joined across boundaries turning less than
+  // facet_turn_deg (the paper's α_angle), are one blend region: the planar
+  // quads of a coarsely tessellated smooth surface (0 disables).
+  uint32_t facet_chain_min = 3;
+  uint32_t facet_max_faces = 2;
+  double facet_turn_deg = 20.0;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
   // flat (a chord plane), not part of the curved surface.

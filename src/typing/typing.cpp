@@ -439,7 +439,9 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     return x;
   };
   auto sharedBoundaries = [&]() {
-    std::map<std::pair<int32_t, int32_t>, double> len;
+    // Per pair: shared length and the length-weighted sum of the dihedral
+    // angles (radians) across it.
+    std::map<std::pair<int32_t, int32_t>, std::pair<double, double>> len;
     for (uint32_t e = 0; e < adj.numEdges(); ++e) {
       const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
       if (k < 2) continue;
@@ -455,11 +457,14 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
           a = find(a);
           c = find(c);
           if (a == c) continue;
-          len[{std::min(a, c), std::max(a, c)}] += l;
+          auto& [sl, sa] = len[{std::min(a, c), std::max(a, c)}];
+          sl += l;
+          const double cs = dot(faceNormal(m, fa), faceNormal(m, fc));
+          sa += l * std::acos(std::clamp(cs, -1.0, 1.0));
         }
     }
-    std::vector<std::tuple<double, int32_t, int32_t>> pairs;
-    for (auto& [k, l] : len) pairs.emplace_back(-l, k.first, k.second);
+    std::vector<std::tuple<double, int32_t, int32_t, double>> pairs;
+    for (auto& [k, la] : len) pairs.emplace_back(-la.first, k.first, k.second, la.first > 0 ? la.second / la.first : 0.0);
     std::sort(pairs.begin(), pairs.end());
     return pairs;
   };
@@ -487,11 +492,97 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     lo[big] = {std::min(lo[big].x, lo[small].x), std::min(lo[big].y, lo[small].y), std::min(lo[big].z, lo[small].z)};
     hi[big] = {std::max(hi[big].x, hi[small].x), std::max(hi[big].y, hi[small].y), std::max(hi[big].z, hi[small].z)};
   };
+  // Rows of a torus that §4 found as cones: two coaxial circles lie on a
+  // cone and three on a torus, so a pair of rows proves nothing. The chain
+  // of smooth coaxial cone (or torus) neighbours through big and small is
+  // ordered along the profile; its contiguous runs holding both and at
+  // least three rows (a merged torus counts three), longest first, are
+  // tried as one torus or sphere. Returns whether one merged.
+  auto mergeRowChain = [&](int32_t big, int32_t small, const std::map<int32_t, std::vector<int32_t>>& nbr) {
+    const Primitive axis_of = prim[big];
+    auto rowsOf = [&](int32_t r) { return prim[r].type == SurfaceType::Torus ? 3 : 1; };
+    auto chainNbrs = [&](int32_t r) {
+      std::vector<int32_t> out;
+      for (const auto& [k, list] : nbr) {
+        if (find(k) != r) continue;
+        for (int32_t o : list) {
+          const int32_t q = find(o);
+          if (q == r || std::find(out.begin(), out.end(), q) != out.end()) continue;
+          if ((prim[q].type == SurfaceType::Cone || prim[q].type == SurfaceType::Torus) && coaxial(axis_of, prim[q]))
+            out.push_back(q);
+        }
+      }
+      return out;
+    };
+    // Walk both ways from the big-small link; give up on branching chains.
+    constexpr size_t kMaxChain = 12;
+    std::vector<int32_t> left{big}, right{small};
+    for (std::vector<int32_t>* side : {&left, &right}) {
+      int32_t prev = side == &left ? small : big;
+      int32_t cur = side->back();
+      while (side->size() < kMaxChain) {
+        std::vector<int32_t> nx = chainNbrs(cur);
+        nx.erase(std::remove(nx.begin(), nx.end(), prev), nx.end());
+        if (nx.size() > 1) return false;
+        if (nx.empty() || std::find(left.begin(), left.end(), nx[0]) != left.end() ||
+            std::find(right.begin(), right.end(), nx[0]) != right.end())
+          break;
+        prev = cur;
+        cur = nx[0];
+        side->push_back(cur);
+      }
+    }
+    std::vector<int32_t> chain(left.rbegin(), left.rend());
+    chain.insert(chain.end(), right.begin(), right.end());
+    const size_t ib = left.size() - 1, is = ib + 1;  // positions of big and small
+    // Runs [i, j] containing ib and is, longest first (then leftmost).
+    std::vector<std::pair<size_t, size_t>> runs;
+    for (size_t i = 0; i <= ib; ++i)
+      for (size_t j = is; j < chain.size(); ++j) runs.emplace_back(i, j);
+    std::stable_sort(runs.begin(), runs.end(),
+                     [](auto x, auto y) { return x.second - x.first > y.second - y.first; });
+    for (auto [i, j] : runs) {
+      int nrows = 0;
+      size_t nfaces = 0;
+      for (size_t k = i; k <= j; ++k) {
+        nrows += rowsOf(chain[k]);
+        nfaces += gfaces[chain[k]].size();
+      }
+      if (nrows < 3 || nfaces > p.merge_refit_max_faces) continue;
+      std::vector<uint32_t> uf;
+      for (size_t k = i; k <= j; ++k) uf.insert(uf.end(), gfaces[chain[k]].begin(), gfaces[chain[k]].end());
+      const Region u = typeFaces(m, uf, p, prim[big].type == SurfaceType::Torus ? prim[big] : prim[small]);
+      if (u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) continue;
+      // Exact: a tessellated torus's vertices lie on it to float noise; a
+      // true cone row tangent to a torus fillet only comes close.
+      if (!(u.rms <= std::max(1e-7, p.row_fit_rel_tol * sampleFaces(m, uf).size))) continue;
+      int32_t root = chain[i];
+      for (size_t k = i; k <= j; ++k)
+        if (area[chain[k]] > area[root]) root = chain[k];
+      for (size_t k = i; k <= j; ++k)
+        if (chain[k] != root) unite(chain[k], root);
+      prim[root] = u.fit;
+      return true;
+    }
+    return false;
+  };
   if (p.merge) {
     bool changed = true;
     for (int round = 0; changed && round < 4; ++round) {
       changed = false;
-      for (auto& [negl, a0, c0] : sharedBoundaries()) {
+      const auto pairs = sharedBoundaries();
+      // Smooth coaxial-row neighbours (cones and tori) for the chains below.
+      std::map<int32_t, std::vector<int32_t>> row_nbr;
+      if (p.merge_coaxial_rows)
+        for (auto& [negl, a0, c0, turn] : pairs) {
+          (void)negl;
+          if (turn * 180.0 / M_PI > p.row_turn_deg) continue;
+          auto rowLike = [](const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; };
+          if (!rowLike(prim[a0]) || !rowLike(prim[c0]) || !coaxial(prim[a0], prim[c0])) continue;
+          row_nbr[a0].push_back(c0);
+          row_nbr[c0].push_back(a0);
+        }
+      for (auto& [negl, a0, c0, turn] : pairs) {
         (void)negl;
         const int32_t a = find(a0), c = find(c0);
         if (a == c) continue;
@@ -516,10 +607,17 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         }
         // 2. Two curved (or freeform) pieces whose union fits one curved
         //    primitive: rows of a torus found as cones, halves of a cylinder.
-        const bool rows = p.merge_coaxial_rows && coaxial(pb, ps) &&
-                          (pb.type == SurfaceType::Cone || ps.type == SurfaceType::Cone || pb.type == SurfaceType::Torus ||
-                           ps.type == SurfaceType::Torus);
-        if ((p.merge_refit || rows) && (curved_b || pb.type == SurfaceType::Freeform) &&
+        // Their shared boundary must turn less than an exporter's facets do
+        // (a torus's rows are one chord angle apart); a countersink's cone
+        // and its hole's cylinder, which three coaxial circles also fit as
+        // a torus, meet at a crease.
+        auto rowLike = [](const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; };
+        if (p.merge_coaxial_rows && rowLike(pb) && rowLike(ps) && coaxial(pb, ps) &&
+            turn * 180.0 / M_PI <= p.row_turn_deg) {
+          if (mergeRowChain(big, small, row_nbr)) changed = true;
+          continue;
+        }
+        if (p.merge_refit && (curved_b || pb.type == SurfaceType::Freeform) &&
             (curved_s || ps.type == SurfaceType::Freeform) && (curved_b || curved_s) &&
             gfaces[big].size() + gfaces[small].size() <= p.merge_refit_max_faces) {
           std::vector<uint32_t> uf = gfaces[big];
@@ -534,11 +632,52 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       }
     }
   }
+  // Facet chains: a coarsely tessellated smooth surface (a B-spline
+  // extrusion, a torus) exported as strips of planar quads gives chains of
+  // tiny planes meeting at small turns. Paper §4.3's α_angle rule calls such
+  // facets blend: chains of at least facet_chain_min plane regions of at most
+  // facet_max_faces faces each, joined across boundaries turning less than
+  // α_angle, become one region (refitted below, freeform if nothing fits).
+  if (p.merge && p.facet_chain_min > 0) {
+    auto facet = [&](int32_t r) {
+      return prim[r].type == SurfaceType::Plane && gfaces[r].size() <= p.facet_max_faces;
+    };
+    std::map<int32_t, int32_t> link;  // chain union-find over region roots
+    auto lfind = [&](int32_t x) {
+      auto it = link.find(x);
+      while (it != link.end() && it->second != x) {
+        x = it->second;
+        it = link.find(x);
+      }
+      return x;
+    };
+    for (auto& [negl, a0, c0, turn] : sharedBoundaries()) {
+      (void)negl;
+      const int32_t a = find(a0), c = find(c0);
+      if (a == c || !facet(a) || !facet(c) || turn * 180.0 / M_PI >= p.facet_turn_deg) continue;
+      link.try_emplace(a, a);
+      link.try_emplace(c, c);
+      const int32_t ra = lfind(a), rc = lfind(c);
+      if (ra != rc) link[std::max(ra, rc)] = std::min(ra, rc);
+    }
+    std::map<int32_t, std::vector<int32_t>> chains;
+    for (const auto& [r, unused] : link) chains[lfind(r)].push_back(r);
+    for (auto& [head, members] : chains) {
+      if (members.size() < p.facet_chain_min) continue;
+      int32_t root = members[0];
+      for (int32_t r : members)
+        if (area[r] > area[root]) root = r;
+      for (int32_t r : members)
+        if (r != root) unite(r, root);
+      prim[root] = Primitive{};  // freeform until refitted
+    }
+  }
   if (p.absorb_area > 0) {
     double total = 0;
     for (int32_t r = 0; r < nreg; ++r) total += typed[r].area;
-    for (auto& [negl, a0, c0] : sharedBoundaries()) {
+    for (auto& [negl, a0, c0, turn] : sharedBoundaries()) {
       (void)negl;
+      (void)turn;
       const int32_t a = find(a0), c = find(c0);
       if (a == c) continue;
       for (auto [x, y] : {std::pair{a, c}, std::pair{c, a}}) {

@@ -1,0 +1,69 @@
+// The whole method (src/pipeline.cpp) on the §5 fixture: issue 5's
+// acceptance is that `cadseg segment` gives every blend surface (fillet
+// cylinders, sphere corners, the boss's torus fillet) its own region with
+// best IoU >= 0.9 against the fixture's ground truth, with the default
+// parameters. Checked here for every segment, blends and the rest.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "cadseg/pipeline.h"
+#include "cadseg/synth.h"
+
+using namespace cadseg;
+
+namespace {
+
+struct Best {
+  double iou = 0;
+  int32_t region = -1;
+};
+
+// Per GT segment: the best area IoU with any predicted region.
+std::map<int32_t, Best> bestIoU(const Fixture& fx, const Segmentation& seg) {
+  const std::vector<double> area = faceAreas(fx.mesh);
+  std::map<int32_t, double> seg_area, reg_area;
+  std::map<std::pair<int32_t, int32_t>, double> inter;
+  for (size_t f = 0; f < fx.mesh.numFaces(); ++f) {
+    seg_area[fx.segment[f]] += area[f];
+    reg_area[seg.region_of_face[f]] += area[f];
+    inter[{fx.segment[f], seg.region_of_face[f]}] += area[f];
+  }
+  std::map<int32_t, Best> best;
+  for (const auto& [k, i] : inter) {
+    if (k.second < 0) continue;
+    const double iou = i / (seg_area[k.first] + reg_area[k.second] - i);
+    if (iou > best[k.first].iou) best[k.first] = {iou, k.second};
+  }
+  return best;
+}
+
+}  // namespace
+
+class PipelineFilletedBlock : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PipelineFilletedBlock, EveryBlendItsOwnRegion) {
+  const Fixture fx = makeFixture(GetParam());
+  const Segmentation seg = segment(fx.mesh);
+  ASSERT_EQ(seg.region_of_face.size(), fx.mesh.numFaces());
+  const std::map<int32_t, Best> best = bestIoU(fx, seg);
+  size_t blends = 0;
+  for (size_t s = 0; s < fx.numSegments(); ++s) {
+    const SurfaceType t = fx.segment_prim[s].type;
+    const auto it = best.find(static_cast<int32_t>(s));
+    ASSERT_NE(it, best.end()) << "segment " << s << " has no region";
+    EXPECT_GE(it->second.iou, 0.9) << GetParam() << ": segment " << s << " (" << toString(t) << ")";
+    const bool blend = t == SurfaceType::Sphere || t == SurfaceType::Torus ||
+                       (t == SurfaceType::Cylinder && std::abs(fx.segment_prim[s].radius - 5.0) < 1e-6);  // the R5 fillets
+    if (!blend) continue;
+    ++blends;
+    // Its own region, typed as its surface.
+    EXPECT_EQ(seg.regions[it->second.region].type, t) << GetParam() << ": segment " << s;
+  }
+  EXPECT_EQ(blends, 21u);  // 12 fillets, 8 corners, 1 torus
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, PipelineFilletedBlock,
+                         ::testing::Values("filleted_block_s5", "filleted_block", "filleted_block_rotated"));
