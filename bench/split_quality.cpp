@@ -3,11 +3,13 @@
 // GT sphere/torus/freeform area labelled dense, for the paper's rule and the
 // default (robust) rule, and the means per folder.
 //
-// usage: split_quality [FOLDER...]   (default: real synth genuine under
-//        CADSEG_SHARED_DIR/data)
+// usage: split_quality [--flat-deg X] [--flat-rings N] [--flat-smooth-deg X] [FOLDER...]
+//        (folders default to real synth genuine under CADSEG_SHARED_DIR/data;
+//        the options set the robust rule's flat-neighbourhood test)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -57,7 +59,14 @@ std::string fmt(double v) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> folders;
-  for (int i = 1; i < argc; ++i) folders.push_back(argv[i]);
+  SplitParams robust;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--flat-deg" && i + 1 < argc) robust.flat_deg = std::atof(argv[++i]);
+    else if (a == "--flat-rings" && i + 1 < argc) robust.flat_rings = static_cast<uint32_t>(std::atoi(argv[++i]));
+    else if (a == "--flat-smooth-deg" && i + 1 < argc) robust.flat_smooth_deg = std::atof(argv[++i]);
+    else folders.push_back(a);
+  }
   if (folders.empty())
     for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
   const SplitRule rules[] = {SplitRule::Paper, SplitRule::Robust};
@@ -86,7 +95,7 @@ int main(int argc, char** argv) {
       const Adjacency adj = buildAdjacency(scaled);
       std::printf("%-48s %8zu", p.stem().string().substr(0, 48).c_str(), mesh.numFaces());
       for (int r = 0; r < 2; ++r) {
-        SplitParams sp;
+        SplitParams sp = robust;
         sp.rule = rules[r];
         const SplitResult res = splitSparseDense(scaled, adj, sp);
         const Shares s = measure(scaled, gt.types, res.dense);

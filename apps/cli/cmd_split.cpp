@@ -25,6 +25,7 @@ struct SplitOptions {
   bool no_split = false;
   double tiny_area = 1e-5;
   bool tiny_by_neighbours = false;
+  double flat_deg = SplitParams{}.flat_deg;
 } g_opt;
 
 std::string xmlEscape(const std::string& s) {
@@ -121,6 +122,7 @@ int run() {
   p.no_split = g_opt.no_split;
   p.tiny_area = g_opt.tiny_area;
   p.tiny_by_neighbours = g_opt.tiny_by_neighbours;
+  p.flat_deg = g_opt.flat_deg;
   LoadedMesh lm = loadMesh(g_opt.in);
   const Mesh scaled = normalized(lm.mesh);
   const Adjacency adj = buildAdjacency(scaled);
@@ -147,6 +149,7 @@ int run() {
   std::cout << (std::isfinite(r.threshold_log_m) ? fmt::format("threshold_logm {:.6f}\n", r.threshold_log_m)
                                                  : std::string("threshold_logm none\n"));
   std::cout << fmt::format("index          {} of {} clustered faces\n", r.threshold_index, r.order.size());
+  if (rule == "robust") std::cout << fmt::format("flat_sparse    {} (below the line, flat neighbourhood)\n", r.flat_sparse);
   std::cout << fmt::format("left_out       {} (area < {:g} or degenerate; {} degenerate)\n", r.tiny.size(),
                            p.tiny_area, r.degenerate.size());
   if (!r.degenerate.empty()) warn(fmt::format("{} degenerate faces (zero-length edge or zero area)", r.degenerate.size()));
@@ -163,8 +166,9 @@ CLI::App* setup(CLI::App& app) {
                                                "PREFIX.split.ply (sparse green, dense red)")->required();
   cmd->add_flag("--plot", g_opt.plot, "Also write PREFIX.logm.svg: log m over the sorted faces with the dividing line (Fig. 3)");
   cmd->add_option("--split-rule", g_opt.rule,
-                  "Automatic dividing rule: robust (default; Otsu two-class split of the sorted log m) or paper "
-                  "(§3 agglomerative clustering to two clusters)")
+                  "Automatic dividing rule: robust (default; faces with a flat neighbourhood are sparse, and an Otsu "
+                  "two-class split of the other faces' sorted log m draws the line) or paper (§3 agglomerative "
+                  "clustering to two clusters)")
       ->capture_default_str()->check(CLI::IsMember({"paper", "robust"}));
   cmd->add_option("--split-log-m", g_opt.log_m,
                   "Manual dividing line (Fig. 9): faces with natural log of m below VALUE (scaled mesh, bounding box "
@@ -175,6 +179,10 @@ CLI::App* setup(CLI::App& app) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--tiny-by-neighbours", g_opt.tiny_by_neighbours,
                 "Left-out tiny faces take their neighbours' side (by shared edge length) instead of their own log m");
+  cmd->add_option("--flat-deg", g_opt.flat_deg,
+                  "Robust rule: a face whose neighbours within 2 edge rings (across edges under 40 degrees) all have "
+                  "normals within this angle of its own is a plane, sparse (degrees; 0 = off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   return cmd;
 }
 

@@ -19,6 +19,12 @@ void visitParams(P& p, V&& v) {
     "§3: faces with area below this (scaled mesh, bounding box longest edge 1) stay out of the clustering (paper 1e-5)");
   v("split", "tiny_by_neighbours", "--tiny-by-neighbours", p.split.tiny_by_neighbours,
     "§3: left-out faces take their neighbours' side instead of their own log m's");
+  v("split", "flat_deg", "--flat-deg", p.split.flat_deg,
+    "§3, robust rule: faces whose neighbourhood normals all lie within this angle are planes, sparse, and the line is "
+    "drawn among the others (degrees; 0 = off)");
+  v("split", "flat_rings", nullptr, p.split.flat_rings, "§3, robust rule: the flat test's neighbourhood in edge rings");
+  v("split", "flat_smooth_deg", nullptr, p.split.flat_smooth_deg,
+    "§3, robust rule: the flat test's neighbourhood stops at edges with a dihedral angle of at least this (degrees)");
   // §4
   v("sparse", "alpha_p", "--alpha-p", p.sparse.alpha_p, "§4.1 α_p: n·n_patch above this joins a planar patch (paper 1 − 1e-5)");
   v("sparse", "needle_ratio", "--needle-ratio", p.sparse.needle_ratio, "§4.1: needle triangle edge ratio (paper 15)");

@@ -12,7 +12,7 @@ namespace cadseg {
 
 enum class SplitRule {
   Paper,   // §3 exactly: agglomerative clustering of the sorted list to two clusters
-  Robust,  // cadseg default: Otsu two-class split of the sorted log m (src/cluster/split.cpp)
+  Robust,  // cadseg default: flat-neighbourhood faces sparse, then Otsu on the others' sorted log m (split.cpp)
 };
 
 struct SplitParams {
@@ -29,6 +29,17 @@ struct SplitParams {
   // whole small blends on the sparse side: a blend made of tiny faces is
   // bordered by sparse plane and cylinder faces, so it floods from them.
   bool tiny_by_neighbours = false;
+  // cadseg, with the robust rule only: a face whose neighbourhood is flat is
+  // sparse, and Otsu draws the line among the other faces. Neighbourhood:
+  // the faces within flat_rings edge rings reached across edges whose
+  // dihedral angle is below flat_smooth_deg (at least one); flat: all their
+  // normals within flat_deg degrees of the face's (0 = off: Otsu on all).
+  // A plane meshed with small triangles (around small holes, a disc's fan)
+  // has a small m but stays a plane; a blend's faces turn. Measured with
+  // bench/split_quality: flat_deg 0.1 to 1 give the same shares.
+  double flat_deg = 0.5;
+  uint32_t flat_rings = 2;
+  double flat_smooth_deg = 40.0;
   // Manual dividing line (paper Fig. 9): natural log of m in the scaled
   // mesh; faces with log m below it are dense. Overrides the rule.
   std::optional<double> log_m_threshold;
@@ -45,6 +56,7 @@ struct SplitResult {
   std::vector<uint32_t> tiny;      // faces left out of the clustering (area < tiny_area)
   std::vector<uint32_t> degenerate;// faces with a zero-length edge or zero area
   size_t dense_count = 0;
+  size_t flat_sparse = 0;          // faces the flat-neighbourhood test made sparse
 };
 
 // mesh must be in the scaled frame (normalized()). Deterministic.

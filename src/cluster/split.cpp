@@ -94,7 +94,11 @@ size_t otsuDividingIndex(const std::vector<double>& v, const std::vector<double>
 // end cannot form a class of their own, the paper's rule's failure (an
 // outlier cluster of one or a few faces above everything else). Measured
 // with bench/split_quality.cpp on the shared data; see the note of the §3
-// issue. The weights argument is kept for experiments.
+// issue. The weights argument is kept for experiments. With the flat test
+// (SplitParams::flat_deg) the values are those of the faces whose
+// neighbourhood turns: curved strips against blends. Area weights to a power
+// γ trade one side for the other there (real/: sparse 0.944 / dense 0.824 at
+// γ = 0, 0.918 / 0.861 at 0.5, 0.855 / 0.921 at 1); no γ gives both 0.9.
 size_t robustDividingIndex(const std::vector<double>& v, const std::vector<double>&) {
   return otsuDividingIndex(v, {});
 }
@@ -390,6 +394,48 @@ size_t paperDividingIndex(const std::vector<double>& v) {
   return k != detail::kNoIndex ? k : detail::paperDividingIndexHeap(v);
 }
 
+namespace detail {
+
+// The flat-neighbourhood test of SplitParams::flat_deg, on the faces flagged
+// in `dense`; returns the flat ones ascending (a face needs at least one
+// smooth neighbour to count as flat). Each face's rings are walked on its own (a stamp
+// per face), so the result does not depend on the order of the faces.
+std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
+                                     const SplitParams& p) {
+  const size_t nf = scaled.numFaces();
+  const std::vector<Vec3> n = faceNormals(scaled);
+  const double cos_flat = std::cos(p.flat_deg * M_PI / 180.0);
+  const double cos_smooth = std::cos(p.flat_smooth_deg * M_PI / 180.0);
+  std::vector<uint32_t> stamp(nf, kNone), cur, next, out;
+  for (uint32_t f = 0; f < nf; ++f) {
+    if (!dense[f] || norm2(n[f]) == 0) continue;
+    bool flat = true;
+    size_t stamp_count = 0;
+    cur.assign(1, f);
+    stamp[f] = f;
+    for (uint32_t ring = 0; ring < p.flat_rings && flat && !cur.empty(); ++ring) {
+      next.clear();
+      for (uint32_t g : cur) {
+        adj.forEachNeighbour(g, [&](uint32_t h, uint32_t, uint32_t) {
+          if (!flat || stamp[h] == f || norm2(n[h]) == 0) return;
+          if (dot(n[g], n[h]) < cos_smooth) return;  // across a crease: another surface
+          stamp[h] = f;
+          ++stamp_count;
+          if (dot(n[f], n[h]) < cos_flat) flat = false;
+          next.push_back(h);
+        });
+        if (!flat) break;
+      }
+      cur.swap(next);
+    }
+    // A face with no smooth neighbour gives no evidence: m decides.
+    if (flat && stamp_count > 0) out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace detail
+
 namespace {
 
 // Threshold between sorted positions k-1 and k: dense iff log m < threshold.
@@ -433,6 +479,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
 
   std::vector<double> sorted(r.order.size());
   for (size_t i = 0; i < sorted.size(); ++i) sorted[i] = r.log_m[r.order[i]];
+  std::vector<uint32_t> flat;  // robust rule: faces with a flat neighbourhood (sparse)
   if (p.log_m_threshold) {
     r.threshold_log_m = *p.log_m_threshold;
     r.threshold_index = static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) -
@@ -441,12 +488,31 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     size_t k = 0;
     if (p.rule == SplitRule::Paper) {
       k = paperDividingIndex(sorted);
+    } else if (p.flat_deg > 0) {
+      // Faces with a flat neighbourhood are planes whatever their m; the
+      // line is drawn among the others (curved strips against blends).
+      std::vector<uint8_t> all(nf, 1);
+      flat = detail::flatDenseFaces(scaled, adj, all, p);
+      std::vector<uint8_t> is_flat(nf, 0);
+      for (uint32_t f : flat) is_flat[f] = 1;
+      std::vector<double> curved, w;
+      for (size_t i = 0; i < sorted.size(); ++i)
+        if (!is_flat[r.order[i]]) {
+          curved.push_back(sorted[i]);
+          w.push_back(area[r.order[i]]);
+        }
+      if (curved.size() >= 2) {
+        k = detail::robustDividingIndex(curved, w);
+        r.threshold_log_m = thresholdAt(curved, k);
+      } else {
+        r.threshold_log_m = thresholdAt(sorted, detail::robustDividingIndex(sorted, {}));
+      }
     } else {
       std::vector<double> w(sorted.size());
       for (size_t i = 0; i < w.size(); ++i) w[i] = area[r.order[i]];
       k = detail::robustDividingIndex(sorted, w);
     }
-    r.threshold_log_m = thresholdAt(sorted, k);
+    if (p.rule == SplitRule::Paper || p.flat_deg <= 0) r.threshold_log_m = thresholdAt(sorted, k);
     r.threshold_index = static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) -
                                             sorted.begin());
   }
@@ -502,6 +568,10 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     }
     for (auto [f, side] : wave) { r.dense[f] = side; decided[f] = 1; }
     pending.swap(rest);
+  }
+  for (uint32_t f : flat) {
+    r.flat_sparse += r.dense[f];
+    r.dense[f] = 0;
   }
   r.dense_count = static_cast<size_t>(std::count(r.dense.begin(), r.dense.end(), uint8_t{1}));
   return r;

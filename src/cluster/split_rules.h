@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "cadseg/adjacency.h"
 #include "cadseg/mesh.h"
+#include "cadseg/split.h"
 
 namespace cadseg::detail {
 
@@ -45,5 +47,9 @@ size_t robustDividingIndex(const std::vector<double>& sorted_log_m, const std::v
 // (empty: equal weights): the index k maximising the between-class variance;
 // never splits equal values.
 size_t otsuDividingIndex(const std::vector<double>& sorted_log_m, const std::vector<double>& weights);
+
+// Dense faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
+std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
+                                     const SplitParams& p);
 
 }  // namespace cadseg::detail

@@ -3,6 +3,7 @@
 // spherical corners, tori, spheres) dense, measured by area.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -98,15 +99,39 @@ TEST(SplitFixtures, MixedPartsSparseAnalyticDenseBlends) {
   }
 }
 
+// The robust rule's flat-neighbourhood test: plane faces are sparse however
+// small their triangles (the slivers of a disc's fan, the fine triangles
+// around small holes), on every fixture with planes. Without the test the
+// box, the stepped shaft and the radial-hole ring lose plane area to the
+// dense side (Otsu always draws a line).
+TEST(SplitFixtures, PlanesStaySparseWhateverTheirTriangles) {
+  const char* names[] = {"box", "prism8", "cylinder256", "cone", "cone_shallow", "stepped_shaft", "plate_holes",
+                         "plate_countersinks", "plate_counterbores", "plate_bosses", "plate_mixed", "countersink",
+                         "twin_holes", "radial_holes_300"};
+  double worst_without = 1.0;
+  for (const char* n : names) {
+    SCOPED_TRACE(n);
+    const Fixture f = makeFixture(n);
+    const Shares s = measure(f, 0);
+    ASSERT_TRUE(s.has(kPlane));
+    EXPECT_GE(s.share(kPlane), 0.99);
+    SplitParams off;
+    off.flat_deg = 0;
+    worst_without = std::min(worst_without, measure(f, 0, off).share(kPlane));
+  }
+  EXPECT_LT(worst_without, 0.9);  // the test is what keeps them sparse
+}
+
 // Parts of one side only: analytic-only parts (CAD-like fans and strips)
 // should come out all sparse, a lone sphere or torus all dense. DISABLED:
 // the default rule (Otsu) and the paper's rule always return two classes,
 // so on these parts a share of one kind goes to the other side. Measured,
 // default rule: the hole cylinders and countersink cones of every plate 0%
 // sparse (plate_mixed 24%; their strips' log m is below all the plane
-// fans'), radial_holes_300 holes 0%; stepped_shaft planes 61% sparse (the
-// disc fans' small slivers), box 77%, prism8 94%; sphere 25% dense, torus
-// 49%. Reported on issue 3; run with --gtest_also_run_disabled_tests.
+// fans'), radial_holes_300 holes 0%; sphere 25% dense, torus 49%. The
+// planes are now sparse on all of them (the flat-neighbourhood test, see
+// above); before it stepped_shaft's planes were 61% sparse, box 77%. Reported
+// on issue 3; run with --gtest_also_run_disabled_tests.
 TEST(SplitFixtures, DISABLED_OneSidedPartsStayOnOneSide) {
   const char* names[] = {"box",          "prism8",           "cylinder256",        "cone",
                          "cone_shallow", "stepped_shaft",    "plate_holes",        "plate_countersinks",
