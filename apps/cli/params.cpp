@@ -19,6 +19,12 @@ void visitParams(P& p, V&& v) {
     "§3: faces with area below this (scaled mesh, bounding box longest edge 1) stay out of the clustering (paper 1e-5)");
   v("split", "tiny_by_neighbours", "--tiny-by-neighbours", p.split.tiny_by_neighbours,
     "§3: left-out faces take their neighbours' side instead of their own log m's");
+  v("split", "flat_deg", "--flat-deg", p.split.flat_deg,
+    "§3, robust rule: faces whose neighbourhood normals all lie within this angle are planes, sparse, and the line is "
+    "drawn among the others (degrees; 0 = off)");
+  v("split", "flat_rings", nullptr, p.split.flat_rings, "§3, robust rule: the flat test's neighbourhood in edge rings");
+  v("split", "flat_smooth_deg", nullptr, p.split.flat_smooth_deg,
+    "§3, robust rule: the flat test's neighbourhood stops at edges with a dihedral angle of at least this (degrees)");
   // §4
   v("sparse", "alpha_p", "--alpha-p", p.sparse.alpha_p, "§4.1 α_p: n·n_patch above this joins a planar patch (paper 1 − 1e-5)");
   v("sparse", "needle_ratio", "--needle-ratio", p.sparse.needle_ratio, "§4.1: needle triangle edge ratio (paper 15)");
@@ -87,6 +93,20 @@ void visitParams(P& p, V&& v) {
     "typing: merge adjacent curved regions when one primitive fits their union");
   v("typing", "merge_refit_max_faces", "--merge-refit-max-faces", p.typing.merge_refit_max_faces,
     "typing: largest union tried by --merge-refit");
+  v("typing", "merge_refit_blends_only", nullptr, p.typing.merge_refit_blends_only,
+    "typing: union refits only accept a torus or a sphere");
+  v("typing", "merge_coaxial_rows", "--merge-coaxial-rows", p.typing.merge_coaxial_rows,
+    "typing: try coaxial cone/torus neighbours as one torus or sphere");
+  v("typing", "row_turn_deg", "--row-turn-deg", p.typing.row_turn_deg,
+    "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
+  v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
+    "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
+  v("typing", "facet_chain_min", "--facet-chain-min", p.typing.facet_chain_min,
+    "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
+  v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,
+    "typing: a plane region of at most this many faces counts as a facet");
+  v("typing", "facet_turn_deg", nullptr, p.typing.facet_turn_deg,
+    "typing: facets chain across boundaries turning less than this (degrees; the paper's alpha_angle)");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
     "typing: a cylinder/cone facet spans at most this angle around the axis (degrees)");
   v("typing", "curved_normal_deg", "--curved-normal-deg", p.typing.curved_normal_deg,

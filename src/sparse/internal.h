@@ -1,5 +1,7 @@
 // Internals shared by the §4 sparse-region files (not public API).
 #pragma once
+#include "mesh/union_find.h"
+#include <numeric>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -10,6 +12,7 @@
 #include "cadseg/sparse.h"
 
 namespace cadseg::sparse_detail {
+
 
 // §4.1 planar patches.
 struct Patches {

@@ -28,24 +28,6 @@
 #include "sparse/internal.h"
 
 namespace cadseg::sparse_detail {
-namespace {
-
-struct DSU {
-  std::vector<uint32_t> p;
-  explicit DSU(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  // Keeps the smaller root (deterministic).
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (a < b) p[b] = a; else p[a] = b;
-  }
-};
-
-}  // namespace
 
 std::vector<CurvedGroup> mergeCircle(const Patches& P, const GaussPlane& plane, uint32_t pi,
                                      std::vector<uint8_t>& curved, const SparseParams& prm, const GroupCheck& accept) {
@@ -61,7 +43,7 @@ std::vector<CurvedGroup> mergeCircle(const Patches& P, const GaussPlane& plane, 
       auto it = local.find(q);
       return it == local.end() ? -1 : int32_t(it->second);
     };
-    DSU dsu(cand.size());
+    UnionFind dsu(cand.size());
     auto angleOk = [&](uint32_t a, uint32_t b) { return dot(P.normal[a], P.normal[b]) > cos_angle; };
     for (uint32_t i = 0; i < cand.size(); ++i) {
       const uint32_t a = cand[i];
