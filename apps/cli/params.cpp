@@ -105,6 +105,8 @@ void visitParams(P& p, V&& v) {
     "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,
     "typing: a plane region of at most this many faces counts as a facet");
+  v("typing", "facet_curved_max_faces", nullptr, p.typing.facet_curved_max_faces,
+    "typing: a cylinder or cone region of at most this many faces counts as a facet too (0 = none)");
   v("typing", "facet_turn_deg", nullptr, p.typing.facet_turn_deg,
     "typing: facets chain across boundaries turning less than this (degrees; the paper's alpha_angle)");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,

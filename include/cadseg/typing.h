@@ -65,6 +65,10 @@ struct TypingParams {
   // quads of a coarsely tessellated smooth surface (0 disables).
   uint32_t facet_chain_min = 3;
   uint32_t facet_max_faces = 2;
+  // Cylinder and cone regions of at most this many faces chain too (0 =
+  // none). Measured worse (real seg_miou 0.913 -> 0.911 at 6, 0.889 at 12):
+  // small true fillets chain with their neighbours.
+  uint32_t facet_curved_max_faces = 0;
   double facet_turn_deg = 20.0;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a

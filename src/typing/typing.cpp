@@ -678,7 +678,9 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
   // α_angle, become one region (refitted below, freeform if nothing fits).
   if (p.merge && p.facet_chain_min > 0) {
     auto facet = [&](int32_t r) {
-      return prim[r].type == SurfaceType::Plane && gfaces[r].size() <= p.facet_max_faces;
+      const SurfaceType t = prim[r].type;
+      if (t == SurfaceType::Plane) return gfaces[r].size() <= p.facet_max_faces;
+      return (t == SurfaceType::Cylinder || t == SurfaceType::Cone) && gfaces[r].size() <= p.facet_curved_max_faces;
     };
     std::map<int32_t, int32_t> link;  // chain union-find over region roots
     auto lfind = [&](int32_t x) {
