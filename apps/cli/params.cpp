@@ -101,6 +101,14 @@ void visitParams(P& p, V&& v) {
     "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
   v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
     "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
+  v("typing", "blend_min_region_faces", "--blend-min-region-faces", p.typing.blend_min_region_faces,
+    "typing: freeform regions with at least this many faces are searched for spheres and tori (0 = off)");
+  v("typing", "blend_seed_rings", nullptr, p.typing.blend_seed_rings,
+    "typing: a blend seed is fitted on this many face rings around it");
+  v("typing", "blend_min_faces", nullptr, p.typing.blend_min_faces,
+    "typing: a grown sphere or torus is kept with at least this many faces");
+  v("typing", "blend_max_failures", nullptr, p.typing.blend_max_failures,
+    "typing: failed blend seeds in a row that end a region's search");
   v("typing", "facet_chain_min", "--facet-chain-min", p.typing.facet_chain_min,
     "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,

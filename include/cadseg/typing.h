@@ -59,6 +59,18 @@ struct TypingParams {
   // ...and only when the torus (or sphere) fits the chain's vertices to an
   // RMS of at most this times the chain's size (exact up to float noise).
   double row_fit_rel_tol = 1e-5;
+  // Blend growing in freeform regions of at least blend_min_region_faces
+  // faces (0 disables): spheres and tori seeded from blend_seed_rings rings
+  // around a face, fitted and grown to CAD precision (row_fit_rel_tol), kept
+  // with at least blend_min_faces faces; max(blend_max_failures, faces / 8)
+  // failed seeds in a row end a region's search.
+  // Measured (seg_miou; pooled best IoU of GT sphere/torus/freeform
+  // segments): real 0.913 -> 0.924 (0.715 -> 0.762), synth 0.924 -> 0.939
+  // (0.787 -> 0.851), genuine unchanged; 2 or 4 seed rings do less well.
+  uint32_t blend_min_region_faces = 24;
+  uint32_t blend_seed_rings = 3;
+  uint32_t blend_min_faces = 12;
+  uint32_t blend_max_failures = 64;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include <Eigen/Dense>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -303,6 +304,170 @@ std::vector<std::vector<uint32_t>> splitBySparse(const Mesh& m, const std::vecto
 
 }  // namespace
 
+// Blend growing in one freeform region (cadseg, beyond the paper): adjacent
+// blends of one curvature (tori meeting tori, a sphere beside them) form
+// one mean-shift group that no single primitive fits. Seeds in face order:
+// a seed's rings (blend_seed_rings) fitted as a sphere, else a torus, to
+// CAD precision (RMS at most row_fit_rel_tol x their size); the primitive
+// grows over adjacent faces whose vertices lie on it (max_dev_factor x the
+// same tolerance of the grown part's size) and whose normals agree
+// (curved_normal_deg), is refitted and grown once more. Kept with at least
+// blend_min_faces faces. Returns the grown pieces, then the connected
+// leftovers; empty when nothing grew. Each face seeds at most once;
+// max(blend_max_failures, faces / 8) failures in a row end it.
+std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& adj, const std::vector<uint32_t>& faces,
+                                              const TypingParams& p) {
+  const uint32_t n = uint32_t(faces.size());
+  std::unordered_map<uint32_t, uint32_t> loc;
+  loc.reserve(faces.size());
+  for (uint32_t i = 0; i < n; ++i) loc.emplace(faces[i], i);
+  std::vector<int32_t> owner(n, -1);
+  std::vector<uint8_t> tried(n, 0);
+  std::vector<uint32_t> stamp(n, kNone);
+  std::vector<std::vector<uint32_t>> grown;
+  auto tight = [&](double size) { return std::max(1e-7, p.row_fit_rel_tol * size); };
+  auto nbrs = [&](uint32_t i, auto&& fn) {
+    adj.forEachNeighbour(faces[i], [&](uint32_t g, uint32_t, uint32_t) {
+      const auto it = loc.find(g);
+      if (it != loc.end() && owner[it->second] < 0) fn(it->second);
+    });
+  };
+  auto fitsTight = [&](const std::optional<FitResult>& f, double size) {
+    if (!f || !std::isfinite(f->rms) || f->rms > tight(size) || f->max_dev > p.max_dev_factor * tight(size))
+      return false;
+    // A huge sphere or torus fits any gentle patch: blends are smaller than the part.
+    const Primitive& q = f->prim;
+    return q.type == SurfaceType::Sphere ? q.radius <= 1.0 : q.radius <= 1.0 && q.radius2 <= 1.0;
+  };
+  auto onSurface = [&](uint32_t i, const Primitive& pr, double tol) {
+    const uint32_t f = faces[i];
+    for (uint32_t v : m.triangles[f])
+      if (distanceTo(pr, m.positions[v]) > tol) return false;
+    const double c = std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f))));
+    return std::acos(std::min(1.0, c)) * 180.0 / M_PI <= p.curved_normal_deg;
+  };
+  uint32_t failures = 0;
+  const uint32_t max_failures = std::max(p.blend_max_failures, n / 8);
+  for (uint32_t seed = 0; seed < n && failures < max_failures; ++seed) {
+    if (owner[seed] >= 0 || tried[seed]) continue;
+    std::vector<uint32_t> ring{seed}, cur{seed}, next;
+    stamp[seed] = seed;
+    for (uint32_t k = 0; k < p.blend_seed_rings; ++k) {
+      next.clear();
+      for (uint32_t i : cur)
+        nbrs(i, [&](uint32_t j) {
+          if (stamp[j] == seed) return;
+          stamp[j] = seed;
+          next.push_back(j);
+          ring.push_back(j);
+        });
+      cur.swap(next);
+    }
+    // A failed seed seeds no more; its ring's faces still may (a ring that
+    // strays onto a neighbouring surface fails for the whole ring).
+    auto fail = [&] {
+      tried[seed] = 1;
+      ++failures;
+    };
+    // Developable rings (planes, cylinder and cone strips: their normals lie
+    // on one circle of the Gauss sphere) seed no sphere or torus; skipped
+    // without a fit and without counting as a failure.
+    {
+      Eigen::Vector3d mu = Eigen::Vector3d::Zero();
+      for (uint32_t i : ring) {
+        const Vec3 nf = faceNormal(m, faces[i]);
+        mu += Eigen::Vector3d(nf.x, nf.y, nf.z);
+      }
+      mu /= double(ring.size());
+      Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+      for (uint32_t i : ring) {
+        const Vec3 nf = faceNormal(m, faces[i]);
+        const Eigen::Vector3d d = Eigen::Vector3d(nf.x, nf.y, nf.z) - mu;
+        c += d * d.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(c);
+      if (!(es.eigenvalues()(0) > 1e-4 * es.eigenvalues()(2))) {
+        tried[seed] = 1;
+        continue;
+      }
+    }
+    std::vector<uint32_t> ring_faces;
+    for (uint32_t i : ring) ring_faces.push_back(faces[i]);
+    const Sample rs = sampleFaces(m, ring_faces);
+    std::optional<FitResult> fit;
+    for (SurfaceType t : {SurfaceType::Sphere, SurfaceType::Torus}) {
+      if (rs.pts.size() < minPoints(t) + 2) continue;
+      auto f = fitType(t, rs, {});
+      if (fitsTight(f, rs.size)) {
+        fit = f;
+        break;
+      }
+    }
+    if (!fit) {
+      fail();
+      continue;
+    }
+    const int32_t gid = int32_t(grown.size());
+    std::vector<uint32_t> members;
+    auto grow = [&](const Primitive& pr, double tol) {
+      std::vector<uint32_t> queue = members;
+      if (members.empty())
+        for (uint32_t i : ring)
+          if (onSurface(i, pr, tol)) {
+            owner[i] = gid;
+            members.push_back(i);
+            queue.push_back(i);
+          }
+      for (size_t q = 0; q < queue.size(); ++q)
+        nbrs(queue[q], [&](uint32_t j) {
+          if (owner[j] >= 0 || !onSurface(j, pr, tol)) return;
+          owner[j] = gid;
+          members.push_back(j);
+          queue.push_back(j);
+        });
+    };
+    // The tolerance of the region the blend may reach: its seed ring's size
+    // times the factor, then the grown part's.
+    grow(fit->prim, p.max_dev_factor * tight(rs.size) * 4);
+    if (!members.empty()) {
+      std::vector<uint32_t> mf;
+      for (uint32_t i : members) mf.push_back(faces[i]);
+      const Sample ms = sampleFaces(m, mf);
+      auto refit = fitType(fit->prim.type, ms, {});
+      if (fitsTight(refit, ms.size)) grow(refit->prim, p.max_dev_factor * tight(ms.size));
+    }
+    if (members.size() < p.blend_min_faces) {
+      for (uint32_t i : members) owner[i] = -1;
+      fail();
+      continue;
+    }
+    failures = 0;
+    std::vector<uint32_t> piece;
+    for (uint32_t i : members) piece.push_back(faces[i]);
+    std::sort(piece.begin(), piece.end());
+    grown.push_back(std::move(piece));
+  }
+  if (grown.empty()) return {};
+  // Leftovers: connected parts of the unowned faces.
+  std::vector<uint32_t> seen(n, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    if (owner[i] >= 0 || seen[i]) continue;
+    std::vector<uint32_t> comp{i}, piece;
+    seen[i] = 1;
+    for (size_t q = 0; q < comp.size(); ++q)
+      nbrs(comp[q], [&](uint32_t j) {
+        if (seen[j]) return;
+        seen[j] = 1;
+        comp.push_back(j);
+      });
+    for (uint32_t j : comp) piece.push_back(faces[j]);
+    std::sort(piece.begin(), piece.end());
+    grown.push_back(std::move(piece));
+  }
+  return grown;
+}
+
 Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const TypingParams& p, const Primitive& hint) {
   Region r;
   r.faces = faces;
@@ -463,6 +628,36 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         faces[id] = pieces[i];
         typed[id] = std::move(tp[i]);
         for (uint32_t f : pieces[i]) rof[f] = id;
+      }
+    }
+  }
+
+  // Blend growing in the regions still freeform (see growBlends); computed
+  // in parallel, applied in region order.
+  if (p.blend_min_region_faces > 0) {
+    std::vector<int32_t> cand;
+    for (int32_t r = 0; r < nreg; ++r)
+      if (typed[r].type == SurfaceType::Freeform && faces[r].size() >= p.blend_min_region_faces) cand.push_back(r);
+    std::vector<std::vector<std::vector<uint32_t>>> grown(cand.size());
+    std::vector<std::vector<Region>> gtyped(cand.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, cand.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t c = range.begin(); c < range.end(); ++c) {
+        grown[c] = growBlends(m, adj, faces[cand[c]], p);
+        for (const auto& pc : grown[c]) gtyped[c].push_back(typeFaces(m, pc, p));
+      }
+    });
+    for (size_t c = 0; c < cand.size(); ++c) {
+      const int32_t r = cand[c];
+      for (size_t i = 0; i < grown[c].size(); ++i) {
+        int32_t id = r;
+        if (i > 0) {
+          id = nreg++;
+          faces.emplace_back();
+          typed.emplace_back();
+        }
+        faces[id] = std::move(grown[c][i]);
+        typed[id] = std::move(gtyped[c][i]);
+        for (uint32_t f : faces[id]) rof[f] = id;
       }
     }
   }

@@ -97,3 +97,47 @@ TEST(Typing, TouchingBoxesKeepTheirOwnFaces) {
   for (size_t f = 0; f < a.numFaces(); ++f)
     for (size_t g = a.numFaces(); g < w.numFaces(); ++g) EXPECT_NE(rof[f], rof[g]);
 }
+
+// Blend growing: the §5 block's fillets and corners as one region (one
+// curvature, one mean-shift group) fit no single primitive. With §4's
+// re-segmentation off, only growBlends can carve it: every spherical corner
+// grows as a sphere, and the fillet strips left between them are cylinders.
+TEST(Typing, BlendGrowingCarvesSpheresFromAFilletNetwork) {
+  const Fixture fx = filletedBlock();
+  const Mesh s = normalized(fx.mesh);
+  const Adjacency adj = buildAdjacency(s);
+  auto run = [&](uint32_t blend_min_region_faces) {
+    std::vector<int32_t> rof(s.numFaces(), -1);
+    for (size_t f = 0; f < s.numFaces(); ++f) {
+      const Primitive& g = fx.segment_prim[fx.segment[f]];
+      const bool corner_or_fillet =
+          g.type == SurfaceType::Sphere || (g.type == SurfaceType::Cylinder && std::abs(g.radius - 5.0) < 1e-9);
+      if (corner_or_fillet) rof[f] = 0;
+    }
+    std::vector<Region> regions(1);
+    TypingParams p;
+    p.split_min_faces = 0;  // no §4 re-segmentation
+    p.blend_min_region_faces = blend_min_region_faces;
+    typeAndMergeRegions(s, adj, rof, regions, p);
+    // Per GT segment in the region: does one region hold exactly its faces
+    // with its type?
+    size_t exact = 0;
+    std::set<int32_t> segs;
+    for (size_t f = 0; f < s.numFaces(); ++f)
+      if (rof[f] >= 0) segs.insert(fx.segment[f]);
+    for (int32_t g : segs) {
+      std::set<int32_t> regs;
+      size_t count = 0;
+      for (size_t f = 0; f < s.numFaces(); ++f)
+        if (fx.segment[f] == g) regs.insert(rof[f]), ++count;
+      if (regs.size() != 1 || *regs.begin() < 0) continue;
+      const Region& r = regions[*regs.begin()];
+      if (r.faces.size() == count && r.type == fx.segment_prim[g].type) ++exact;
+    }
+    return std::pair{exact, segs.size()};
+  };
+  const auto [exact, total] = run(TypingParams{}.blend_min_region_faces);
+  EXPECT_EQ(total, 20u);  // 12 fillets, 8 corners
+  EXPECT_EQ(exact, 20u);
+  EXPECT_EQ(run(0).first, 0u);  // without it: one freeform region
+}
