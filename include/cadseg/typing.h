@@ -23,7 +23,10 @@ struct TypingParams {
   // at most max_dev_factor times that; size = the diagonal of the region's
   // vertex bounding box.
   double fit_abs_tol = 1e-5;
-  double fit_rel_tol = 1e-3;
+  // Measured (seg_miou real / synth / genuine): 1e-3 0.924 / 0.938 / 0.991,
+  // 3e-4 0.924 / 0.947 / 0.991, 1e-4 0.924 / 0.952 / 0.987: looser lets a
+  // plane and its holes' cylinders pass as one wide cylinder.
+  double fit_rel_tol = 3e-4;
   double max_dev_factor = 4.0;
   // A plane also needs every face normal within this angle (degrees) of its
   // normal: a one-row strip of a fillet has coplanar vertices but turning
