@@ -20,6 +20,8 @@ std::optional<SurfaceType> parseSurfaceType(std::string_view s);
 //             angle = half-angle (radians)
 //   Sphere:   point = centre, radius
 //   Torus:    point = centre, axis = unit axis, radius = major, radius2 = minor
+//             (a negative major radius: the inner "lemon" sheet of a spindle
+//             torus, minor > |major|)
 //   Freeform: nothing
 struct Primitive {
   SurfaceType type = SurfaceType::Freeform;

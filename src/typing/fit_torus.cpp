@@ -155,7 +155,10 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
       if (lambda > 1e12) break;
     }
   }
-  if (!(t.R > 0) || !(t.r > 0) || !t.c.allFinite() || !t.d.allFinite()) return std::nullopt;
+  // R < 0: the inner (lemon) sheet of a spindle torus (r > |R|), as CAD
+  // systems model domed screw heads; the distance and normal formulas hold
+  // with the sign. |R| >= r with R < 0 is no surface at all.
+  if (!(t.r > 0) || !(t.R > 0 || -t.R < t.r) || !t.c.allFinite() || !t.d.allFinite()) return std::nullopt;
   FitResult res;
   res.prim.type = SurfaceType::Torus;
   res.prim.point = mean + Vec3{t.c.x(), t.c.y(), t.c.z()} * scale;

@@ -337,7 +337,7 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
       return false;
     // A huge sphere or torus fits any gentle patch: blends are smaller than the part.
     const Primitive& q = f->prim;
-    return q.type == SurfaceType::Sphere ? q.radius <= 1.0 : q.radius <= 1.0 && q.radius2 <= 1.0;
+    return q.type == SurfaceType::Sphere ? q.radius <= 1.0 : std::abs(q.radius) <= 2.0 && q.radius2 <= 2.0;
   };
   auto onSurface = [&](uint32_t i, const Primitive& pr, double tol) {
     const uint32_t f = faces[i];

@@ -69,6 +69,36 @@ TEST(FitTorus, RecoversFilletLikePatch) {
   EXPECT_LT(f->rms, 5e-4);
 }
 
+TEST(FitTorus, RecoversSpindleTorusDome) {
+  // A domed screw head: the inner (lemon) sheet of a spindle torus with
+  // major 8.25 and minor 54.87 (minor > major), the cap around the axis.
+  // Reported with a negative major radius; distance and normal agree.
+  const double R = 8.25, r = 54.87;
+  const Vec3 c{1, 2, 3};
+  const Vec3 axis = normalized(Vec3{0.1, -0.2, 1});
+  const Vec3 e1 = normalized(cross(axis, {1, 0, 0})), e2 = cross(axis, e1);
+  std::vector<Vec3> pts, nrm;
+  for (int i = 0; i < 24; ++i)
+    for (int j = 1; j <= 10; ++j) {
+      const double uu = 2 * std::numbers::pi * i / 24;
+      // Lemon sheet: tube centre on the far side of the axis, at -R.
+      const double vv = std::asin(R / r) + 0.3 * j / 10.0;  // from the axis crossing outwards
+      const Vec3 radial = e1 * std::cos(uu) + e2 * std::sin(uu);
+      const Vec3 n = radial * std::sin(vv) + axis * std::cos(vv);
+      pts.push_back(c - radial * R + n * r);
+      nrm.push_back(n);
+    }
+  const auto f = fitTorus(pts, nrm);
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f->prim.radius, -R, 1e-6 * r);
+  EXPECT_NEAR(f->prim.radius2, r, 1e-6 * r);
+  EXPECT_LT(f->rms, 1e-9 * r);
+  for (size_t i = 0; i < pts.size(); i += 17) {
+    EXPECT_NEAR(distanceTo(f->prim, pts[i]), 0, 1e-8 * r);
+    EXPECT_NEAR(dot(normalAt(f->prim, pts[i]), nrm[i]), 1, 1e-9);
+  }
+}
+
 TEST(FitTorus, UndeterminedGivesNullopt) {
   EXPECT_FALSE(fitTorus({{0, 0, 0}}, {{0, 0, 1}}));
   std::vector<Vec3> pts(20, Vec3{1, 2, 3}), nrm(20, Vec3{0, 0, 1});
