@@ -830,7 +830,14 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
           const Sample s = sampleFaces(m, gfaces[small]);
           const double tol = p.merge_factor * tolerance(p, norm(hi[big] - lo[big]));
           const FitResult e = evaluateFit(pb, s.pts);
-          if (e.max_dev <= tol &&
+          // A smaller side on its own surface of another type, to CAD
+          // precision, that the larger's surface only approximates stays
+          // apart (a thin annulus beside the torus fillet it is tangent to).
+          // A few faces are planar on any surface (a grid quad): not tested.
+          const double exact = std::max(1e-7, p.row_fit_rel_tol * s.size);
+          const bool own_exact = ps.type != SurfaceType::Freeform && ps.type != pb.type && gfaces[small].size() > 4 &&
+                                 evaluateFit(ps, s.pts).max_dev <= exact;
+          if (e.max_dev <= tol && !(own_exact && e.max_dev > exact) &&
               !(pb.type == SurfaceType::Plane && !planeNormalsAgree(m, gfaces[small], pb.axis, p.plane_normal_deg)) &&
               maxFacetSpan(m, gfaces[small], pb) <= p.max_facet_span_deg) {
             unite(small, big);
