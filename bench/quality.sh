@@ -25,7 +25,7 @@ for folder in "${FOLDERS[@]}"; do
       continue
     fi
     t1=$EPOCHREALTIME
-    js=$("$CADSEG" eval "$gt" "$OUT/$name.pred.txt" "$mesh" --json)
+    js=$("$CADSEG" eval "$gt" "$OUT/$name.pred.txt" "$mesh" --json --by-type)
     printf '%s\t%s\t%s\n' "$name" "$t0 $t1" "$js" >>"$rows"
   done
   python3 - "$folder" "$rows" <<'PY'
@@ -45,6 +45,18 @@ for name, t, r in rows:
 if rows:
     print("%-*s " % (w, "MEAN") + " ".join("%11.4f" % (sum(r[k] for _, _, r in rows) / len(rows)) for k in keys)
           + "  %9.3f" % (sum(t for _, t, _ in rows) / len(rows)))
+    # Pooled over the folder's segments: the best IoU of the GT segments of
+    # each type, and of the blends (sphere, torus, freeform) together.
+    tot = {}
+    for _, _, r in rows:
+        for t, v in r.get("by_type", {}).items():
+            c, s = tot.get(t, (0, 0.0))
+            tot[t] = (c + v["segments"], s + v["best_iou_sum"])
+    print("pooled best IoU by GT type: " + ", ".join("%s %.4f (%d)" % (t, s / c, c) for t, (c, s) in sorted(tot.items())))
+    bc = sum(tot.get(t, (0, 0.0))[0] for t in ("sphere", "torus", "freeform"))
+    bs = sum(tot.get(t, (0, 0.0))[1] for t in ("sphere", "torus", "freeform"))
+    if bc:
+        print("pooled best IoU of sphere/torus/freeform segments: %.4f (%d segments)" % (bs / bc, bc))
     worst = sorted(rows, key=lambda x: x[2]["seg_miou"])[:5]
     print("worst seg_miou: " + ", ".join("%s %.3f" % (n, r["seg_miou"]) for n, _, r in worst))
 print("models: %d" % len(rows))

@@ -15,6 +15,7 @@ namespace {
 struct EvalOptions {
   std::string gt, pred, mesh;
   bool json = false;
+  bool by_type = false;
   uint64_t max_triangles = 100'000'000;
 } g_opt;
 
@@ -49,10 +50,21 @@ int run() {
       if (out.size() > 1) out += ", ";
       out += fmt::format("\"{}\": {}", it.key, it.is_int ? std::to_string(it.i) : pyFloat(it.d));
     }
+    std::string bt;
+    for (const auto& [type, tt] : s.by_type) {
+      if (!bt.empty()) bt += ", ";
+      bt += fmt::format("\"{}\": {{\"segments\": {}, \"best_iou_sum\": {}, \"mean_best_iou\": {}}}", type,
+                        tt.segments, pyFloat(tt.best_iou_sum), pyFloat(tt.best_iou_sum / double(tt.segments)));
+    }
+    if (g_opt.by_type) out += ", \"by_type\": {" + bt + "}";
     std::cout << out << "}\n";
   } else {
     for (const Item& it : items)
       std::cout << fmt::format("{:<14} {}\n", it.key, it.is_int ? std::to_string(it.i) : fmt::format("{:.6f}", it.d));
+    for (const auto& [type, tt] : s.by_type)
+      if (g_opt.by_type)
+        std::cout << fmt::format("miou_{:<9} {:.6f} ({} segments)\n", type, tt.best_iou_sum / double(tt.segments),
+                               tt.segments);
   }
   return 0;
 }
@@ -61,7 +73,8 @@ CLI::App* setup(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval",
       "Score a segmentation against ground truth: seg_miou, recall80, precision80, type_acc, rand_index, "
-      "counts (as ../shared/data/README.md defines them; same output as tools/score.py)");
+      "counts (as ../shared/data/README.md defines them; the same output as tools/score.py); --by-type adds "
+      "the mean best IoU of the GT segments of each surface type");
   cmd->add_option("GT", g_opt.gt, "Ground truth NAME.gt.txt (`<segment_id> <type> <brep_face>` per triangle)")
       ->required()->check(CLI::ExistingFile);
   cmd->add_option("PRED", g_opt.pred, "Prediction NAME.pred.txt (`<region_id> <type>` per triangle; -1 unassigned)")
@@ -69,6 +82,9 @@ CLI::App* setup(CLI::App& app) {
   cmd->add_option("MESH", g_opt.mesh, "The mesh the labels belong to (triangle areas; same triangle order)")
       ->required()->check(CLI::ExistingFile);
   cmd->add_flag("--json", g_opt.json, "Print one JSON object instead of `key value` lines");
+  cmd->add_flag("--by-type", g_opt.by_type,
+                "Also print, per GT surface type, the mean best IoU of its segments (miou_TYPE lines; JSON: "
+                "\"by_type\": {TYPE: {segments, best_iou_sum, mean_best_iou}}, the sums for pooling over models)");
   cmd->add_option("--max-triangles", g_opt.max_triangles, "Refuse meshes with more triangles than this")
       ->capture_default_str();
   return cmd;

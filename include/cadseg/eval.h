@@ -2,6 +2,7 @@
 // defines them (and ../shared/tools/score.py computes them).
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,14 @@ struct Scores {
   size_t n_gt = 0, n_pred = 0;
   double seg_miou_area = 0, unassigned_area = 0, total_area = 0;
   size_t triangles = 0;
+  // Per GT segment type (the type of its first triangle): the number of
+  // segments and the sum of their best IoUs, so that callers can pool over
+  // models (pooled best IoU = sum of sums / sum of counts).
+  struct TypeTotals {
+    size_t segments = 0;
+    double best_iou_sum = 0;
+  };
+  std::map<std::string, TypeTotals> by_type;
 };
 
 // gt_ids >= 0; pred ids < 0 are unassigned. Types compared as strings.

@@ -159,6 +159,13 @@ Scores score(const std::vector<int64_t>& gt_ids, const std::vector<std::string>&
   s.n_pred = reg_area.size() + ((unassigned > 0 || any_negative) ? 1 : 0);
   ExactSum miou, miou_area;
   size_t rec = 0, prec = 0;
+  std::unordered_map<int64_t, size_t> first_of;
+  for (size_t i = 0; i < n; ++i) first_of.try_emplace(gt_ids[i], i);
+  for (const auto& [g, v] : best_gt) {
+    Scores::TypeTotals& tt = s.by_type[gt_types[first_of[g]]];
+    ++tt.segments;
+    tt.best_iou_sum += v;
+  }
   for (const auto& [g, v] : best_gt) {
     miou.add(v);
     miou_area.add(v * seg_area[g]);

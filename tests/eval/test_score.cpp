@@ -37,6 +37,12 @@ TEST(Score, HandMadeCases) {
   EXPECT_DOUBLE_EQ(s.type_acc, 0.25);
   // P(agree) = 1 - Pg - Pp + 2 Pgp = 1 - (1/16 + 9/16) - 1 + 2 (1/16 + 9/16)
   EXPECT_DOUBLE_EQ(s.rand_index, 1.0 - 10.0 / 16 - 1.0 + 2 * 10.0 / 16);
+  // Per GT type: one plane segment (best IoU 0.25), one cylinder (0.75).
+  ASSERT_EQ(s.by_type.size(), 2u);
+  EXPECT_EQ(s.by_type.at("plane").segments, 1u);
+  EXPECT_DOUBLE_EQ(s.by_type.at("plane").best_iou_sum, 0.25);
+  EXPECT_EQ(s.by_type.at("cylinder").segments, 1u);
+  EXPECT_DOUBLE_EQ(s.by_type.at("cylinder").best_iou_sum, 0.75);
   // All unassigned: one region that matches nothing.
   s = score(gt, gtt, {-1, -1, -1, -1}, gtt, area);
   EXPECT_DOUBLE_EQ(s.seg_miou, 0.0);
@@ -181,6 +187,16 @@ TEST(Score, AgreesWithScorePyOnSharedData) {
       EXPECT_EQ(ic.key(), ip.key());  // same keys in the same order
       EXPECT_NEAR(ic.value().get<double>(), ip.value().get<double>(), 1e-9) << jobs[j].stl << " " << ip.key();
     }
+  }
+  // --by-type: per GT type, the segment counts add up to n_gt.
+  if (!jobs.empty()) {
+    const std::string args = " '" + jobs[0].gt.string() + "' '" + jobs[0].pred.string() + "' '" +
+                             jobs[0].stl.string() + "' --json --by-type";
+    const auto jc = nlohmann::json::parse(runCapture(std::string("'") + CADSEG_BINARY + "' eval" + args));
+    ASSERT_TRUE(jc.contains("by_type"));
+    size_t segs = 0;
+    for (const auto& [t, v] : jc["by_type"].items()) segs += v["segments"].get<size_t>();
+    EXPECT_EQ(segs, jc["n_gt"].get<size_t>());
   }
   fs::remove_all(tmp);
   EXPECT_GT(jobs.size(), 0u);
