@@ -109,6 +109,8 @@ void visitParams(P& p, V&& v) {
     "typing: a grown sphere or torus is kept with at least this many faces");
   v("typing", "blend_max_failures", nullptr, p.typing.blend_max_failures,
     "typing: failed blend seeds in a row that end a region's search");
+  v("typing", "tiny_region_faces", nullptr, p.typing.tiny_region_faces,
+    "typing: regions of at most this many faces are dissolved into neighbours whose surface holds their faces (0 = off)");
   v("typing", "facet_chain_min", "--facet-chain-min", p.typing.facet_chain_min,
     "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,

@@ -74,6 +74,9 @@ struct TypingParams {
   uint32_t blend_seed_rings = 3;
   uint32_t blend_min_faces = 12;
   uint32_t blend_max_failures = 64;
+  // Regions of at most this many faces are dissolved face by face into the
+  // neighbouring region whose surface holds the face (0 disables).
+  uint32_t tiny_region_faces = 4;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar

@@ -662,6 +662,59 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     }
   }
 
+  // Tiny regions (at most tiny_region_faces faces, often a planar quad that
+  // straddles two surfaces) are dissolved face by face: a face joins the
+  // neighbouring larger region whose primitive holds its three vertices
+  // (merge_factor x tolerance) and agrees with its normal, the best fitting
+  // one. Regions in id order, faces ascending: deterministic. The faces of a
+  // surface split by such a piece become adjacent again for the merging.
+  if (p.merge && p.tiny_region_faces > 0) {
+    std::vector<double> size(nreg, 0);
+    auto sizeOf = [&](int32_t r) {
+      if (size[r] == 0 && !faces[r].empty()) size[r] = std::max(sampleFaces(m, faces[r]).size, 1e-300);
+      return size[r];
+    };
+    for (int32_t r = 0; r < nreg; ++r) {
+      if (faces[r].empty() || faces[r].size() > p.tiny_region_faces) continue;
+      std::vector<uint32_t> keep;
+      for (uint32_t f : faces[r]) {
+        int32_t best = -1;
+        double best_dev = 0;
+        adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+          const int32_t q = rof[g];
+          if (q < 0 || q == r || body[g] != body[f] || faces[q].size() <= p.tiny_region_faces) return;
+          const Primitive& pr = typed[q].fit;
+          if (pr.type == SurfaceType::Freeform) return;
+          const double tol = p.merge_factor * tolerance(p, sizeOf(q));
+          double dev = 0;
+          for (uint32_t v : m.triangles[f]) dev = std::max(dev, distanceTo(pr, m.positions[v]));
+          if (dev > tol) return;
+          const double c = std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f))));
+          const double lim = pr.type == SurfaceType::Plane ? p.plane_normal_deg : p.curved_normal_deg;
+          if (std::acos(std::min(1.0, c)) * 180.0 / M_PI > lim) return;
+          // A chord plane (a shaft's flat) has its corners on the cylinder.
+          if (pr.type != SurfaceType::Plane && maxFacetSpan(m, {f}, pr) > p.max_facet_span_deg) return;
+          if (best < 0 || dev < best_dev || (dev == best_dev && q < best)) {
+            best = q;
+            best_dev = dev;
+          }
+        });
+        if (best < 0) {
+          keep.push_back(f);
+          continue;
+        }
+        rof[f] = best;
+        auto& bf = faces[best];
+        bf.insert(std::upper_bound(bf.begin(), bf.end(), f), f);
+        typed[best].area += faceArea(m, f);
+      }
+      if (keep.size() == faces[r].size()) continue;
+      faces[r] = keep;
+      if (!keep.empty()) typed[r] = typeFaces(m, keep, p, typed[r].fit);
+      else typed[r] = Region{};
+    }
+  }
+
   // Same-surface merging over the region adjacency graph: pairs in order of
   // decreasing shared boundary length; the smaller side's vertices are tested
   // against the larger side's primitive.

@@ -141,3 +141,42 @@ TEST(Typing, BlendGrowingCarvesSpheresFromAFilletNetwork) {
   EXPECT_EQ(exact, 20u);
   EXPECT_EQ(run(0).first, 0u);  // without it: one freeform region
 }
+
+// Tiny regions dissolve face by face: a 2-face region straddling a rim of a
+// closed cylinder (one strip triangle, one cap triangle) gives each face
+// back to the surface that holds it, so all three are whole again. Off, the
+// pair stays together (and goes whole to one side).
+TEST(Typing, TinyStraddlingRegionDissolves) {
+  const Fixture fx = cylinder(20, 40, 64);
+  const Mesh s = normalized(fx.mesh);
+  const Adjacency adj = buildAdjacency(s);
+  // One region per GT plane, except a straddling pair across an edge.
+  uint32_t fa = 0, fb = kNone;
+  for (uint32_t g = 1; g < s.numFaces() && fb == kNone; ++g)
+    if (fx.segment[g] != fx.segment[fa]) {
+      bool adjacent = false;
+      adj.forEachNeighbour(fa, [&](uint32_t h, uint32_t, uint32_t) { adjacent |= h == g; });
+      if (adjacent) fb = g;
+    }
+  ASSERT_NE(fb, kNone);
+  auto run = [&](uint32_t tiny) {
+    std::vector<int32_t> rof(s.numFaces());
+    for (size_t f = 0; f < s.numFaces(); ++f) rof[f] = fx.segment[f];
+    rof[fa] = rof[fb] = int32_t(fx.numSegments());
+    std::vector<Region> regions(fx.numSegments() + 1);
+    TypingParams p;
+    p.tiny_region_faces = tiny;
+    typeAndMergeRegions(s, adj, rof, regions, p);
+    return std::pair{regions, rof};
+  };
+  const auto [rs, rof] = run(TypingParams{}.tiny_region_faces);
+  ASSERT_EQ(rs.size(), 3u);
+  EXPECT_EQ(types(rs), (std::multiset<SurfaceType>{SurfaceType::Plane, SurfaceType::Plane, SurfaceType::Cylinder}));
+  for (size_t f = 0; f < s.numFaces(); ++f)
+    for (size_t g = f + 1; g < s.numFaces(); ++g) ASSERT_EQ(rof[f] == rof[g], fx.segment[f] == fx.segment[g]);
+  const auto [rs0, rof0] = run(0);
+  bool same = true;
+  for (size_t f = 0; f < s.numFaces(); ++f)
+    for (size_t g = f + 1; g < s.numFaces(); ++g) same &= (rof0[f] == rof0[g]) == (fx.segment[f] == fx.segment[g]);
+  EXPECT_FALSE(same);  // without it the pair goes whole to one side
+}
