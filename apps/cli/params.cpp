@@ -96,7 +96,7 @@ void visitParams(P& p, V&& v) {
   v("typing", "merge_refit_blends_only", nullptr, p.typing.merge_refit_blends_only,
     "typing: union refits only accept a torus or a sphere");
   v("typing", "merge_coaxial_rows", "--merge-coaxial-rows", p.typing.merge_coaxial_rows,
-    "typing: try coaxial cone/torus neighbours as one torus or sphere");
+    "typing: chains of at least three smooth coaxial cone rows that one torus fits exactly become that torus");
   v("typing", "row_turn_deg", "--row-turn-deg", p.typing.row_turn_deg,
     "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
   v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
