@@ -115,6 +115,9 @@ double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
   return worst * 180.0 / M_PI;
 }
 
+// What §4 finds a torus's grid rows as (or what they merged into).
+bool rowLike(const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; }
+
 // Two axial primitives (cylinder, cone, torus) on one axis line: within
 // 1 degree and 1e-3 (scaled frame) of each other.
 bool coaxial(const Primitive& a, const Primitive& b) {
@@ -794,7 +797,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         for (int32_t o : list) {
           const int32_t q = find(o);
           if (q == r || std::find(out.begin(), out.end(), q) != out.end()) continue;
-          if ((prim[q].type == SurfaceType::Cone || prim[q].type == SurfaceType::Torus) && coaxial(axis_of, prim[q]))
+          if (rowLike(prim[q]) && coaxial(axis_of, prim[q]))
             out.push_back(q);
         }
       }
@@ -863,7 +866,6 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         for (auto& [negl, a0, c0, turn] : pairs) {
           (void)negl;
           if (turn * 180.0 / M_PI > p.row_turn_deg) continue;
-          auto rowLike = [](const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; };
           if (!rowLike(prim[a0]) || !rowLike(prim[c0]) || !coaxial(prim[a0], prim[c0])) continue;
           row_nbr[a0].push_back(c0);
           row_nbr[c0].push_back(a0);
@@ -904,7 +906,6 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         // (a torus's rows are one chord angle apart); a countersink's cone
         // and its hole's cylinder, which three coaxial circles also fit as
         // a torus, meet at a crease.
-        auto rowLike = [](const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; };
         if (p.merge_coaxial_rows && rowLike(pb) && rowLike(ps) && coaxial(pb, ps) &&
             turn * 180.0 / M_PI <= p.row_turn_deg) {
           if (mergeRowChain(big, small, row_nbr)) changed = true;
