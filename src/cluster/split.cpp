@@ -396,21 +396,20 @@ size_t paperDividingIndex(const std::vector<double>& v) {
 
 namespace detail {
 
-// The flat-neighbourhood test of SplitParams::flat_deg, on the faces flagged
-// in `dense`; returns the flat ones ascending (a face needs at least one
-// smooth neighbour to count as flat). Each face's rings are walked on its own (a stamp
-// per face), so the result does not depend on the order of the faces.
-std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
-                                     const SplitParams& p) {
+// The flat-neighbourhood test of SplitParams::flat_deg; returns the flat
+// faces ascending (a face needs at least one smooth neighbour to count as
+// flat). Each face's rings are walked on its own (a stamp per face), so the
+// result does not depend on the order of the faces.
+std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p) {
   const size_t nf = scaled.numFaces();
   const std::vector<Vec3> n = faceNormals(scaled);
   const double cos_flat = std::cos(p.flat_deg * M_PI / 180.0);
   const double cos_smooth = std::cos(p.flat_smooth_deg * M_PI / 180.0);
   std::vector<uint32_t> stamp(nf, kNone), cur, next, out;
   for (uint32_t f = 0; f < nf; ++f) {
-    if (!dense[f] || norm2(n[f]) == 0) continue;
+    if (norm2(n[f]) == 0) continue;
     bool flat = true;
-    size_t stamp_count = 0;
+    size_t reached = 0;
     cur.assign(1, f);
     stamp[f] = f;
     for (uint32_t ring = 0; ring < p.flat_rings && flat && !cur.empty(); ++ring) {
@@ -420,7 +419,7 @@ std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, c
           if (!flat || stamp[h] == f || norm2(n[h]) == 0) return;
           if (dot(n[g], n[h]) < cos_smooth) return;  // across a crease: another surface
           stamp[h] = f;
-          ++stamp_count;
+          ++reached;
           if (dot(n[f], n[h]) < cos_flat) flat = false;
           next.push_back(h);
         });
@@ -429,7 +428,7 @@ std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, c
       cur.swap(next);
     }
     // A face with no smooth neighbour gives no evidence: m decides.
-    if (flat && stamp_count > 0) out.push_back(f);
+    if (flat && reached > 0) out.push_back(f);
   }
   return out;
 }
@@ -485,34 +484,22 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     r.threshold_index = static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) -
                                             sorted.begin());
   } else {
-    size_t k = 0;
     if (p.rule == SplitRule::Paper) {
-      k = paperDividingIndex(sorted);
-    } else if (p.flat_deg > 0) {
+      r.threshold_log_m = thresholdAt(sorted, paperDividingIndex(sorted));
+    } else {
       // Faces with a flat neighbourhood are planes whatever their m; the
       // line is drawn among the others (curved strips against blends).
-      std::vector<uint8_t> all(nf, 1);
-      flat = detail::flatDenseFaces(scaled, adj, all, p);
-      std::vector<uint8_t> is_flat(nf, 0);
-      for (uint32_t f : flat) is_flat[f] = 1;
-      std::vector<double> curved, w;
-      for (size_t i = 0; i < sorted.size(); ++i)
-        if (!is_flat[r.order[i]]) {
-          curved.push_back(sorted[i]);
-          w.push_back(area[r.order[i]]);
-        }
-      if (curved.size() >= 2) {
-        k = detail::robustDividingIndex(curved, w);
-        r.threshold_log_m = thresholdAt(curved, k);
-      } else {
-        r.threshold_log_m = thresholdAt(sorted, detail::robustDividingIndex(sorted, {}));
+      std::vector<double> curved;
+      if (p.flat_deg > 0) {
+        flat = detail::flatFaces(scaled, adj, p);
+        std::vector<uint8_t> is_flat(nf, 0);
+        for (uint32_t f : flat) is_flat[f] = 1;
+        for (size_t i = 0; i < sorted.size(); ++i)
+          if (!is_flat[r.order[i]]) curved.push_back(sorted[i]);
       }
-    } else {
-      std::vector<double> w(sorted.size());
-      for (size_t i = 0; i < w.size(); ++i) w[i] = area[r.order[i]];
-      k = detail::robustDividingIndex(sorted, w);
+      const std::vector<double>& v = curved.size() >= 2 ? curved : sorted;
+      r.threshold_log_m = thresholdAt(v, detail::robustDividingIndex(v, {}));
     }
-    if (p.rule == SplitRule::Paper || p.flat_deg <= 0) r.threshold_log_m = thresholdAt(sorted, k);
     r.threshold_index = static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) -
                                             sorted.begin());
   }

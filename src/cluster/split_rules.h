@@ -48,8 +48,7 @@ size_t robustDividingIndex(const std::vector<double>& sorted_log_m, const std::v
 // never splits equal values.
 size_t otsuDividingIndex(const std::vector<double>& sorted_log_m, const std::vector<double>& weights);
 
-// Dense faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
-std::vector<uint32_t> flatDenseFaces(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
-                                     const SplitParams& p);
+// Faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
+std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p);
 
 }  // namespace cadseg::detail
