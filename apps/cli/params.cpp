@@ -101,6 +101,8 @@ void visitParams(P& p, V&& v) {
     "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
   v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
     "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
+  v("typing", "exact_abs_tol", nullptr, p.typing.exact_abs_tol,
+    "typing: float noise floor of the exact-fit tolerance (scaled frame)");
   v("typing", "blend_min_region_faces", "--blend-min-region-faces", p.typing.blend_min_region_faces,
     "typing: freeform regions with at least this many faces are searched for spheres and tori (0 = off)");
   v("typing", "blend_seed_rings", nullptr, p.typing.blend_seed_rings,
@@ -109,6 +111,14 @@ void visitParams(P& p, V&& v) {
     "typing: a grown sphere or torus is kept with at least this many faces");
   v("typing", "blend_max_failures", nullptr, p.typing.blend_max_failures,
     "typing: failed blend seeds in a row that end a region's search");
+  v("typing", "blend_developable_ratio", nullptr, p.typing.blend_developable_ratio,
+    "typing: a seed ring whose normal covariance's smallest/largest eigenvalue is at most this is developable");
+  v("typing", "blend_seed_tol_factor", nullptr, p.typing.blend_seed_tol_factor,
+    "typing: the first blend growth allows this many times the seed ring's tolerance");
+  v("typing", "blend_max_sphere_radius", nullptr, p.typing.blend_max_sphere_radius,
+    "typing: largest radius of a grown sphere (scaled frame)");
+  v("typing", "blend_max_torus_radius", nullptr, p.typing.blend_max_torus_radius,
+    "typing: largest major and minor radius of a grown torus (scaled frame)");
   v("typing", "tiny_region_faces", nullptr, p.typing.tiny_region_faces,
     "typing: regions of at most this many faces are dissolved into neighbours whose surface holds their faces (0 = off)");
   v("typing", "facet_chain_min", "--facet-chain-min", p.typing.facet_chain_min,

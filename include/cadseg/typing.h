@@ -60,8 +60,13 @@ struct TypingParams {
   // a countersink's cone meets its hole's cylinder at a crease (45 degrees).
   double row_turn_deg = 30.0;
   // ...and only when the torus (or sphere) fits the chain's vertices to an
-  // RMS of at most this times the chain's size (exact up to float noise).
+  // RMS of at most max(exact_abs_tol, this times the chain's size): exact up
+  // to float noise. The same "exact" tolerance serves blend growing and the
+  // own-surface test of the merging.
   double row_fit_rel_tol = 1e-5;
+  // Float noise floor of that tolerance (scaled frame: float32 coordinates
+  // in the unit box are rounded by about 6e-8).
+  double exact_abs_tol = 1e-7;
   // Blend growing in freeform regions of at least blend_min_region_faces
   // faces (0 disables): spheres and tori seeded from blend_seed_rings rings
   // around a face, fitted and grown to CAD precision (row_fit_rel_tol), kept
@@ -74,8 +79,23 @@ struct TypingParams {
   uint32_t blend_seed_rings = 3;
   uint32_t blend_min_faces = 12;
   uint32_t blend_max_failures = 64;
+  // A seed ring whose face normals' covariance has its smallest eigenvalue at
+  // most this times its largest is developable (normals on one Gauss circle:
+  // a plane, cylinder or cone strip) and seeds nothing.
+  double blend_developable_ratio = 1e-4;
+  // The first growth from the seed's fit allows this many times the seed
+  // ring's vertex tolerance (the ring is a small part of the blend); the
+  // regrowth after the refit uses the grown part's own tolerance.
+  double blend_seed_tol_factor = 4.0;
+  // Largest sphere radius and torus radii (scaled frame, the part's longest
+  // box edge is 1) a blend may have: a huge sphere or torus fits any gentle
+  // patch to float noise. A spindle torus's minor radius exceeds its major.
+  double blend_max_sphere_radius = 1.0;
+  double blend_max_torus_radius = 2.0;
   // Regions of at most this many faces are dissolved face by face into the
-  // neighbouring region whose surface holds the face (0 disables).
+  // neighbouring region whose surface holds the face (0 disables). So few
+  // faces are planar on any surface (a grid quad): such a region is also
+  // never kept apart as lying exactly on its own surface in the merging.
   uint32_t tiny_region_faces = 4;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than

@@ -14,6 +14,7 @@
 
 #include "cadseg/fit.h"
 #include "cadseg/sparse.h"
+#include "mesh/union_find.h"
 
 namespace cadseg {
 
@@ -145,6 +146,19 @@ double meanNormalDeviation(const Mesh& m, const std::vector<uint32_t>& faces, co
     asum += a;
   }
   return asum > 0 ? wsum / asum * 180.0 / M_PI : 0.0;
+}
+
+// Angle (degrees) between face f's normal and the primitive's normal at its
+// centroid, either orientation.
+double faceNormalDeg(const Mesh& m, uint32_t f, const Primitive& pr) {
+  const double c = std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f))));
+  return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+}
+
+// The "exact" tolerance (CAD precision up to float noise) of a part of the
+// given size: torus-row chains, blend growing, the own-surface test.
+double exactTolerance(const TypingParams& p, double size) {
+  return std::max(p.exact_abs_tol, p.row_fit_rel_tol * size);
 }
 
 std::optional<FitResult> fitType(SurfaceType t, const Sample& s, const Vec3& axis_hint) {
@@ -305,8 +319,6 @@ std::vector<std::vector<uint32_t>> splitBySparse(const Mesh& m, const std::vecto
   return pieces;
 }
 
-}  // namespace
-
 // Blend growing in one freeform region (cadseg, beyond the paper): adjacent
 // blends of one curvature (tori meeting tori, a sphere beside them) form
 // one mean-shift group that no single primitive fits. Seeds in face order:
@@ -328,7 +340,7 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
   std::vector<uint8_t> tried(n, 0);
   std::vector<uint32_t> stamp(n, kNone);
   std::vector<std::vector<uint32_t>> grown;
-  auto tight = [&](double size) { return std::max(1e-7, p.row_fit_rel_tol * size); };
+  auto tight = [&](double size) { return exactTolerance(p, size); };
   auto nbrs = [&](uint32_t i, auto&& fn) {
     adj.forEachNeighbour(faces[i], [&](uint32_t g, uint32_t, uint32_t) {
       const auto it = loc.find(g);
@@ -340,14 +352,14 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
       return false;
     // A huge sphere or torus fits any gentle patch: blends are smaller than the part.
     const Primitive& q = f->prim;
-    return q.type == SurfaceType::Sphere ? q.radius <= 1.0 : std::abs(q.radius) <= 2.0 && q.radius2 <= 2.0;
+    if (q.type == SurfaceType::Sphere) return q.radius <= p.blend_max_sphere_radius;
+    return std::abs(q.radius) <= p.blend_max_torus_radius && q.radius2 <= p.blend_max_torus_radius;
   };
   auto onSurface = [&](uint32_t i, const Primitive& pr, double tol) {
     const uint32_t f = faces[i];
     for (uint32_t v : m.triangles[f])
       if (distanceTo(pr, m.positions[v]) > tol) return false;
-    const double c = std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f))));
-    return std::acos(std::min(1.0, c)) * 180.0 / M_PI <= p.curved_normal_deg;
+    return faceNormalDeg(m, f, pr) <= p.curved_normal_deg;
   };
   uint32_t failures = 0;
   const uint32_t max_failures = std::max(p.blend_max_failures, n / 8);
@@ -390,7 +402,7 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
       }
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
       es.computeDirect(c);
-      if (!(es.eigenvalues()(0) > 1e-4 * es.eigenvalues()(2))) {
+      if (!(es.eigenvalues()(0) > p.blend_developable_ratio * es.eigenvalues()(2))) {
         tried[seed] = 1;
         continue;
       }
@@ -430,9 +442,9 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
           queue.push_back(j);
         });
     };
-    // The tolerance of the region the blend may reach: its seed ring's size
-    // times the factor, then the grown part's.
-    grow(fit->prim, p.max_dev_factor * tight(rs.size) * 4);
+    // First grown with the seed ring's tolerance widened
+    // (blend_seed_tol_factor), then with the grown part's own.
+    grow(fit->prim, p.max_dev_factor * tight(rs.size) * p.blend_seed_tol_factor);
     if (!members.empty()) {
       std::vector<uint32_t> mf;
       for (uint32_t i : members) mf.push_back(faces[i]);
@@ -470,6 +482,8 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
   }
   return grown;
 }
+
+}  // namespace
 
 Region typeFaces(const Mesh& m, const std::vector<uint32_t>& faces, const TypingParams& p, const Primitive& hint) {
   Region r;
@@ -535,6 +549,21 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       typed[r] = typeFaces(m, faces[r], p, hint);
     }
   });
+  // Region r gives way to its pieces: the first keeps id r, the others get
+  // new ids in order.
+  auto replaceByPieces = [&](int32_t r, std::vector<std::vector<uint32_t>>& pieces, std::vector<Region>& tp) {
+    for (size_t i = 0; i < pieces.size(); ++i) {
+      int32_t id = r;
+      if (i > 0) {
+        id = nreg++;
+        faces.emplace_back();
+        typed.emplace_back();
+      }
+      faces[id] = std::move(pieces[i]);
+      typed[id] = std::move(tp[i]);
+      for (uint32_t f : faces[id]) rof[f] = id;
+    }
+  };
   // Freeform regions may hold several surfaces (small features meshed
   // densely): re-segment each alone and keep the split when a piece fits.
   // Each region's split depends on its own faces only: computed in
@@ -616,23 +645,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
     tbb::parallel_for(tbb::blocked_range<size_t>(0, cand.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
       for (size_t c = range.begin(); c < range.end(); ++c) splitOne(cand[c], splits[c]);
     });
-    for (size_t c = 0; c < cand.size(); ++c) {
-      if (!splits[c].apply) continue;
-      const int32_t r = cand[c];
-      std::vector<std::vector<uint32_t>>& pieces = splits[c].pieces;
-      std::vector<Region>& tp = splits[c].tp;
-      for (size_t i = 0; i < pieces.size(); ++i) {
-        int32_t id = r;
-        if (i > 0) {
-          id = nreg++;
-          faces.emplace_back();
-          typed.emplace_back();
-        }
-        faces[id] = pieces[i];
-        typed[id] = std::move(tp[i]);
-        for (uint32_t f : pieces[i]) rof[f] = id;
-      }
-    }
+    for (size_t c = 0; c < cand.size(); ++c)
+      if (splits[c].apply) replaceByPieces(cand[c], splits[c].pieces, splits[c].tp);
   }
 
   // Blend growing in the regions still freeform (see growBlends); computed
@@ -649,20 +663,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
         for (const auto& pc : grown[c]) gtyped[c].push_back(typeFaces(m, pc, p));
       }
     });
-    for (size_t c = 0; c < cand.size(); ++c) {
-      const int32_t r = cand[c];
-      for (size_t i = 0; i < grown[c].size(); ++i) {
-        int32_t id = r;
-        if (i > 0) {
-          id = nreg++;
-          faces.emplace_back();
-          typed.emplace_back();
-        }
-        faces[id] = std::move(grown[c][i]);
-        typed[id] = std::move(gtyped[c][i]);
-        for (uint32_t f : faces[id]) rof[f] = id;
-      }
-    }
+    for (size_t c = 0; c < cand.size(); ++c) replaceByPieces(cand[c], grown[c], gtyped[c]);
   }
 
   // Tiny regions (at most tiny_region_faces faces, often a planar quad that
@@ -692,9 +693,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
           double dev = 0;
           for (uint32_t v : m.triangles[f]) dev = std::max(dev, distanceTo(pr, m.positions[v]));
           if (dev > tol) return;
-          const double c = std::fabs(dot(faceNormal(m, f), normalAt(pr, faceCentroid(m, f))));
           const double lim = pr.type == SurfaceType::Plane ? p.plane_normal_deg : p.curved_normal_deg;
-          if (std::acos(std::min(1.0, c)) * 180.0 / M_PI > lim) return;
+          if (faceNormalDeg(m, f, pr) > lim) return;
           // A chord plane (a shaft's flat) has its corners on the cylinder.
           if (pr.type != SurfaceType::Plane && maxFacetSpan(m, {f}, pr) > p.max_facet_span_deg) return;
           if (best < 0 || dev < best_dev || (dev == best_dev && q < best)) {
@@ -844,7 +844,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       if (u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) continue;
       // Exact: a tessellated torus's vertices lie on it to float noise; a
       // true cone row tangent to a torus fillet only comes close.
-      if (!(u.rms <= std::max(1e-7, p.row_fit_rel_tol * sampleFaces(m, uf).size))) continue;
+      if (!(u.rms <= exactTolerance(p, sampleFaces(m, uf).size))) continue;
       int32_t root = chain[i];
       for (size_t k = i; k <= j; ++k)
         if (area[chain[k]] > area[root]) root = chain[k];
@@ -888,10 +888,10 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
           // A smaller side on its own surface of another type, to CAD
           // precision, that the larger's surface only approximates stays
           // apart (a thin annulus beside the torus fillet it is tangent to).
-          // A few faces are planar on any surface (a grid quad): not tested.
-          const double exact = std::max(1e-7, p.row_fit_rel_tol * s.size);
-          const bool own_exact = ps.type != SurfaceType::Freeform && ps.type != pb.type && gfaces[small].size() > 4 &&
-                                 evaluateFit(ps, s.pts).max_dev <= exact;
+          // A tiny region (a grid quad is planar on any surface) is not tested.
+          const double exact = exactTolerance(p, s.size);
+          const bool own_exact = ps.type != SurfaceType::Freeform && ps.type != pb.type &&
+                                 gfaces[small].size() > p.tiny_region_faces && evaluateFit(ps, s.pts).max_dev <= exact;
           if (e.max_dev <= tol && !(own_exact && e.max_dev > exact) &&
               !(pb.type == SurfaceType::Plane && !planeNormalsAgree(m, gfaces[small], pb.axis, p.plane_normal_deg)) &&
               maxFacetSpan(m, gfaces[small], pb) <= p.max_facet_span_deg) {
@@ -938,26 +938,18 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       if (t == SurfaceType::Plane) return gfaces[r].size() <= p.facet_max_faces;
       return (t == SurfaceType::Cylinder || t == SurfaceType::Cone) && gfaces[r].size() <= p.facet_curved_max_faces;
     };
-    std::map<int32_t, int32_t> link;  // chain union-find over region roots
-    auto lfind = [&](int32_t x) {
-      auto it = link.find(x);
-      while (it != link.end() && it->second != x) {
-        x = it->second;
-        it = link.find(x);
-      }
-      return x;
-    };
+    UnionFind link(static_cast<size_t>(nreg));  // chains over region roots
+    std::vector<uint8_t> linked(nreg, 0);
     for (auto& [negl, a0, c0, turn] : sharedBoundaries()) {
       (void)negl;
       const int32_t a = find(a0), c = find(c0);
       if (a == c || !facet(a) || !facet(c) || turn * 180.0 / M_PI >= p.facet_turn_deg) continue;
-      link.try_emplace(a, a);
-      link.try_emplace(c, c);
-      const int32_t ra = lfind(a), rc = lfind(c);
-      if (ra != rc) link[std::max(ra, rc)] = std::min(ra, rc);
+      link.unite(uint32_t(a), uint32_t(c));
+      linked[a] = linked[c] = 1;
     }
-    std::map<int32_t, std::vector<int32_t>> chains;
-    for (const auto& [r, unused] : link) chains[lfind(r)].push_back(r);
+    std::map<uint32_t, std::vector<int32_t>> chains;  // by smallest member, members ascending
+    for (int32_t r = 0; r < nreg; ++r)
+      if (linked[r]) chains[link.find(uint32_t(r))].push_back(r);
     for (auto& [head, members] : chains) {
       if (members.size() < p.facet_chain_min) continue;
       int32_t root = members[0];
