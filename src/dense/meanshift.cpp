@@ -18,18 +18,12 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
 #include "dense/kdtree.h"
 
 namespace cadseg {
-
-namespace {
-
-
-}  // namespace
 
 MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
                           const MeanShiftParams& params) {

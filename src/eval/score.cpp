@@ -165,8 +165,6 @@ Scores score(const std::vector<int64_t>& gt_ids, const std::vector<std::string>&
     Scores::TypeTotals& tt = s.by_type[gt_types[first_of[g]]];
     ++tt.segments;
     tt.best_iou_sum += v;
-  }
-  for (const auto& [g, v] : best_gt) {
     miou.add(v);
     miou_area.add(v * seg_area[g]);
     if (v >= 0.8) ++rec;

@@ -22,7 +22,6 @@
 // are taken.
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <unordered_map>
 
 #include "sparse/internal.h"
