@@ -132,8 +132,25 @@ void BM_SplitSparseDenseWhole(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(splitSparseDense(m, adj, p).dense_count);
 }
 
+// The robust rule's neighbourhood tests alone, every face a candidate (the
+// worst case of the doubly-curved test: the line puts every face sparse).
+void BM_FlatFaces(benchmark::State& st) {
+  const Mesh& m = mesh();
+  const Adjacency adj = buildAdjacency(m);
+  for (auto _ : st) benchmark::DoNotOptimize(detail::flatFaces(m, adj, SplitParams{}).size());
+}
+
+void BM_DoublyCurvedAllCandidates(benchmark::State& st) {
+  const Mesh& m = mesh();
+  const Adjacency adj = buildAdjacency(m);
+  const std::vector<uint8_t> all(m.numFaces(), 1);
+  for (auto _ : st) benchmark::DoNotOptimize(detail::doublyCurvedFaces(m, adj, SplitParams{}, all).size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_FlatFaces)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DoublyCurvedAllCandidates)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MetricSortPaper)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MetricOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SortOnly)->Unit(benchmark::kMillisecond);

@@ -3,9 +3,14 @@
 // GT sphere/torus/freeform area labelled dense, for the paper's rule and the
 // default (robust) rule, and the means per folder.
 //
-// usage: split_quality [--flat-deg X] [--flat-rings N] [--flat-smooth-deg X] [FOLDER...]
+// Columns: the paper's rule, the default (robust) rule, and the robust rule
+// without its doubly-curved test (SplitParams::doubly_curved_ratio 0).
+//
+// usage: split_quality [--flat-deg X] [--flat-rings N] [--flat-smooth-deg X]
+//                      [--doubly-curved X] [--doubly-curved-rings N]
+//                      [--doubly-curved-min-deg X] [--doubly-curved-smooth-deg X] [FOLDER...]
 //        (folders default to real synth genuine under CADSEG_SHARED_DIR/data;
-//        the options set the robust rule's flat-neighbourhood test)
+//        the options set the robust rule's flat and doubly-curved tests)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -65,11 +70,16 @@ int main(int argc, char** argv) {
     if (a == "--flat-deg" && i + 1 < argc) robust.flat_deg = std::atof(argv[++i]);
     else if (a == "--flat-rings" && i + 1 < argc) robust.flat_rings = static_cast<uint32_t>(std::atoi(argv[++i]));
     else if (a == "--flat-smooth-deg" && i + 1 < argc) robust.flat_smooth_deg = std::atof(argv[++i]);
+    else if (a == "--doubly-curved" && i + 1 < argc) robust.doubly_curved_ratio = std::atof(argv[++i]);
+    else if (a == "--doubly-curved-rings" && i + 1 < argc) robust.doubly_curved_rings = static_cast<uint32_t>(std::atoi(argv[++i]));
+    else if (a == "--doubly-curved-min-deg" && i + 1 < argc) robust.doubly_curved_min_deg = std::atof(argv[++i]);
+    else if (a == "--doubly-curved-smooth-deg" && i + 1 < argc) robust.doubly_curved_smooth_deg = std::atof(argv[++i]);
     else folders.push_back(a);
   }
   if (folders.empty())
     for (const char* f : {"real", "synth", "genuine"}) folders.push_back(std::string(CADSEG_SHARED_DIR) + "/data/" + f);
-  const SplitRule rules[] = {SplitRule::Paper, SplitRule::Robust};
+  const SplitRule rules[] = {SplitRule::Paper, SplitRule::Robust, SplitRule::Robust};
+  constexpr int kRules = 3;
   for (const std::string& folder : folders) {
     if (!fs::is_directory(folder)) {
       std::fprintf(stderr, "split_quality: %s is not a folder; skipped\n", folder.c_str());
@@ -81,9 +91,10 @@ int main(int argc, char** argv) {
         stls.push_back(e.path());
     std::sort(stls.begin(), stls.end());
     std::printf("\n%s (%zu models)\n", folder.c_str(), stls.size());
-    std::printf("%-48s %8s | %-23s | %-23s\n", "model", "faces", "paper: sparse dense thr", "robust: sparse dense thr");
-    double sum[2][2] = {{0, 0}, {0, 0}};
-    int cnt[2][2] = {{0, 0}, {0, 0}};
+    std::printf("%-48s %8s | %-23s | %-23s | %-23s\n", "model", "faces", "paper: sparse dense thr",
+                "robust: sparse dense thr", "no curved: sparse dense thr");
+    double sum[kRules][2] = {};
+    int cnt[kRules][2] = {};
     for (const fs::path& p : stls) {
       const Mesh mesh = weld(readMesh(p.string()).mesh).mesh;
       const Labels gt = readLabels(fs::path(p).replace_extension(".gt.txt").string(), 2);
@@ -94,9 +105,10 @@ int main(int argc, char** argv) {
       const Mesh scaled = normalized(mesh);
       const Adjacency adj = buildAdjacency(scaled);
       std::printf("%-48s %8zu", p.stem().string().substr(0, 48).c_str(), mesh.numFaces());
-      for (int r = 0; r < 2; ++r) {
+      for (int r = 0; r < kRules; ++r) {
         SplitParams sp = robust;
         sp.rule = rules[r];
+        if (r == 2) sp.doubly_curved_ratio = 0;
         const SplitResult res = splitSparseDense(scaled, adj, sp);
         const Shares s = measure(scaled, gt.types, res.dense);
         std::printf(" | %s %s %6.2f", fmt(s.sparse_ok).c_str(), fmt(s.dense_ok).c_str(), res.threshold_log_m);
@@ -106,7 +118,7 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
     std::printf("%-48s %8s", "MEAN", "");
-    for (int r = 0; r < 2; ++r)
+    for (int r = 0; r < kRules; ++r)
       std::printf(" | %s %s %6s", fmt(cnt[r][0] ? sum[r][0] / cnt[r][0] : NAN).c_str(),
                   fmt(cnt[r][1] ? sum[r][1] / cnt[r][1] : NAN).c_str(), "");
     std::printf("\n");

@@ -75,7 +75,13 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   const SplitResult split = splitSparseDense(s, adj, params.split);
   out.stats.T_c = seconds(t0);
   out.dense = split.dense;
-  for (uint8_t d : split.dense) out.stats.f_d += d;
+  // The dense region §4 leaves to §5: the dense side, less the
+  // large-triangle blends of the doubly-curved test unless asked
+  // (PipelineParams::doubly_curved_to_dense). f_d counts it (Table 1).
+  std::vector<uint8_t> to_dense = split.dense;
+  if (!params.doubly_curved_to_dense)
+    for (uint32_t f : split.doubly_curved) to_dense[f] = 0;
+  for (uint8_t d : to_dense) out.stats.f_d += d;
 
   // §4: planes, cylinders, cones (and dense faces glued to planar patches).
   report("sparse", 0.1);
@@ -83,7 +89,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   // Fits inside run on TBB; --threads bounds them (as for typing below).
   tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
   SparseResult sparse;
-  arena.execute([&] { sparse = segmentSparse(s, adj, split.dense, params.sparse); });
+  arena.execute([&] { sparse = segmentSparse(s, adj, to_dense, params.sparse); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
 

@@ -9,8 +9,11 @@
 #include <map>
 #include <string>
 
+#include "cadseg/io.h"
 #include "cadseg/pipeline.h"
 #include "cadseg/synth.h"
+#include "cadseg/weld.h"
+#include "test_util.h"
 
 using namespace cadseg;
 
@@ -67,3 +70,30 @@ TEST_P(PipelineFilletedBlock, EveryBlendItsOwnRegion) {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, PipelineFilletedBlock,
                          ::testing::Values("filleted_block_s5", "filleted_block", "filleted_block_rotated"));
+
+// PipelineParams::doubly_curved_to_dense: the faces §3's doubly-curved test
+// makes dense go to §4 by default, so the segmentation is the one without
+// the test; asked, they go to §5 and it changes. On a real part whose
+// freeform faces are meshed with large triangles (skipped without the data).
+TEST(Pipeline, DoublyCurvedFacesGoToSparseUnlessAsked) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const Mesh mesh =
+      weld(readMesh(test::dataDir() + "/real/ps2_portable__Travel_Case_Latch_Left_REF2022.stl").mesh).mesh;
+  const Segmentation seg = segment(mesh);
+  PipelineParams no_test;
+  no_test.split.doubly_curved_ratio = 0;
+  const Segmentation ref = segment(mesh, no_test);
+  size_t dense = 0, dense_ref = 0;
+  for (size_t f = 0; f < mesh.numFaces(); ++f) {
+    dense += seg.dense[f];
+    dense_ref += ref.dense[f];
+  }
+  ASSERT_GT(dense, dense_ref + 100);  // the test finds the part's large-triangle blends
+  EXPECT_EQ(seg.region_of_face, ref.region_of_face);
+  EXPECT_EQ(seg.stats.f_d, ref.stats.f_d);
+  PipelineParams to_dense;
+  to_dense.doubly_curved_to_dense = true;
+  const Segmentation moved = segment(mesh, to_dense);
+  EXPECT_EQ(moved.stats.f_d, dense);
+  EXPECT_NE(moved.region_of_face, ref.region_of_face);
+}

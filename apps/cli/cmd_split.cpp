@@ -26,6 +26,7 @@ struct SplitOptions {
   double tiny_area = 1e-5;
   bool tiny_by_neighbours = false;
   double flat_deg = SplitParams{}.flat_deg;
+  double doubly_curved = SplitParams{}.doubly_curved_ratio;
 } g_opt;
 
 std::string xmlEscape(const std::string& s) {
@@ -107,6 +108,10 @@ std::string logMSvg(const SplitResult& r, const std::string& title, const std::s
                      L + 10, T + 18, r.threshold_log_m, xmlEscape(rule), r.threshold_index, n);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#2a2\">{:.4f}</text>\n", L + pw - 60,
                      Y(r.threshold_log_m) - 5, r.threshold_log_m);
+    if (r.flat_sparse > 0 || !r.doubly_curved.empty())
+      s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555\">besides the line: {} faces below it sparse "
+                       "(flat neighbourhood), {} above it dense (doubly curved)</text>\n",
+                       L + 10, T + 36, r.flat_sparse, r.doubly_curved.size());
   } else {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">no split: every face sparse</text>\n", L + 10, T + 18);
   }
@@ -123,6 +128,7 @@ int run() {
   p.tiny_area = g_opt.tiny_area;
   p.tiny_by_neighbours = g_opt.tiny_by_neighbours;
   p.flat_deg = g_opt.flat_deg;
+  p.doubly_curved_ratio = g_opt.doubly_curved;
   LoadedMesh lm = loadMesh(g_opt.in);
   const Mesh scaled = normalized(lm.mesh);
   const Adjacency adj = buildAdjacency(scaled);
@@ -150,6 +156,8 @@ int run() {
                                                  : std::string("threshold_logm none\n"));
   std::cout << fmt::format("index          {} of {} clustered faces\n", r.threshold_index, r.order.size());
   if (rule == "robust") std::cout << fmt::format("flat_sparse    {} (below the line, flat neighbourhood)\n", r.flat_sparse);
+  if (rule == "robust" && p.doubly_curved_ratio > 0)
+    std::cout << fmt::format("curved_dense   {} (above the line, doubly curved neighbourhood)\n", r.doubly_curved.size());
   std::cout << fmt::format("left_out       {} (area < {:g} or degenerate; {} degenerate)\n", r.tiny.size(),
                            p.tiny_area, r.degenerate.size());
   if (!r.degenerate.empty()) warn(fmt::format("{} degenerate faces (zero-length edge or zero area)", r.degenerate.size()));
@@ -166,8 +174,9 @@ CLI::App* setup(CLI::App& app) {
                                                "PREFIX.split.ply (sparse green, dense red)")->required();
   cmd->add_flag("--plot", g_opt.plot, "Also write PREFIX.logm.svg: log m over the sorted faces with the dividing line (Fig. 3)");
   cmd->add_option("--split-rule", g_opt.rule,
-                  "Automatic dividing rule: robust (default; faces with a flat neighbourhood are sparse, and an Otsu "
-                  "two-class split of the other faces' sorted log m draws the line) or paper (§3 agglomerative "
+                  "Automatic dividing rule: robust (default; faces with a flat neighbourhood are sparse, an Otsu "
+                  "two-class split of the other faces' sorted log m draws the line, and curved faces above it with a "
+                  "doubly curved neighbourhood are dense: --flat-deg, --doubly-curved) or paper (§3 agglomerative "
                   "clustering to two clusters)")
       ->capture_default_str()->check(CLI::IsMember({"paper", "robust"}));
   cmd->add_option("--split-log-m", g_opt.log_m,
@@ -182,6 +191,12 @@ CLI::App* setup(CLI::App& app) {
   cmd->add_option("--flat-deg", g_opt.flat_deg,
                   "Robust rule: a face whose neighbours within 2 edge rings (across edges under 40 degrees) all have "
                   "normals within this angle of its own is a plane, sparse (degrees; 0 = off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--doubly-curved", g_opt.doubly_curved,
+                  "Robust rule: a curved face above the line is dense when the normals of its neighbours above the "
+                  "line within 3 edge rings (across edges under 30 degrees) do not lie on one circle of the Gauss "
+                  "sphere: smallest over middle eigenvalue of their covariance above RATIO, and more than 0.1 degree "
+                  "off it: blends meshed with large triangles (0 = off; rings, angles: `cadseg params`, split)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   return cmd;
 }

@@ -25,6 +25,19 @@ void visitParams(P& p, V&& v) {
   v("split", "flat_rings", nullptr, p.split.flat_rings, "§3, robust rule: the flat test's neighbourhood in edge rings");
   v("split", "flat_smooth_deg", nullptr, p.split.flat_smooth_deg,
     "§3, robust rule: the flat test's neighbourhood stops at edges with a dihedral angle of at least this (degrees)");
+  v("split", "doubly_curved_ratio", "--doubly-curved", p.split.doubly_curved_ratio,
+    "§3, robust rule: a curved face above the line is dense when its neighbours' normals there are off one Gauss "
+    "circle: smallest over middle eigenvalue of their covariance above this (0 = off)");
+  v("split", "doubly_curved_rings", nullptr, p.split.doubly_curved_rings,
+    "§3, robust rule: the doubly-curved test's neighbourhood in edge rings");
+  v("split", "doubly_curved_min_deg", nullptr, p.split.doubly_curved_min_deg,
+    "§3, robust rule: the doubly-curved test also needs the normals' RMS distance from their best circle's plane above "
+    "this (degrees)");
+  v("split", "doubly_curved_smooth_deg", nullptr, p.split.doubly_curved_smooth_deg,
+    "§3, robust rule: the doubly-curved test's neighbourhood stops at edges with a dihedral angle of at least this "
+    "(degrees)");
+  v("pipeline", "doubly_curved_to_dense", nullptr, p.doubly_curved_to_dense,
+    "§3 -> §5: faces the doubly-curved test made dense go to §5 (default: to §4, as their m says)");
   // §4
   v("sparse", "alpha_p", "--alpha-p", p.sparse.alpha_p, "§4.1 α_p: n·n_patch above this joins a planar patch (paper 1 − 1e-5)");
   v("sparse", "needle_ratio", "--needle-ratio", p.sparse.needle_ratio, "§4.1: needle triangle edge ratio (paper 15)");

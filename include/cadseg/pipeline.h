@@ -21,13 +21,21 @@ struct PipelineParams {
   CurvatureParams curvature;
   MeanShiftParams meanshift;
   TypingParams typing;
+  // Faces the §3 doubly-curved test made dense (SplitResult::doubly_curved:
+  // blends meshed with large triangles) go to §5 when true; when false
+  // (default) they go to §4 with the sparse side, as their m says. §4 and
+  // typing (torus rows, blend growing) type large-triangle blends better
+  // than §5's curvature clustering, which needs small triangles. Measured
+  // seg_miou (bench/quality.sh): real 0.9303 (false) vs 0.9294 (true),
+  // synth 0.9519 vs 0.9517, genuine 0.9904 both.
+  bool doubly_curved_to_dense = false;
   int threads = 0;  // 0 = all cores; output identical for any count
 };
 
 // Paper Tables 1 and 2.
 struct PipelineStats {
   size_t f = 0;       // faces
-  size_t f_d = 0;     // faces in the dense region
+  size_t f_d = 0;     // faces in the dense region given to §5
   size_t r_s = 0;     // sparse regions
   size_t r_d = 0;     // dense regions isolated by the sparse regions (connected dense groups)
   size_t n_f = 0;     // dense faces segmented by mean shift
@@ -38,7 +46,7 @@ struct Segmentation {
   std::vector<int32_t> region_of_face;  // per input face: region id or -1
   std::vector<Region> regions;          // fits and areas in the input's units
   std::vector<std::vector<uint32_t>> neighbours;  // per region, adjacent region ids
-  std::vector<uint8_t> dense;           // §3 result per face
+  std::vector<uint8_t> dense;           // §3 result per face (SplitResult::dense)
   PipelineStats stats;
 };
 

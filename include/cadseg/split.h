@@ -12,7 +12,8 @@ namespace cadseg {
 
 enum class SplitRule {
   Paper,   // §3 exactly: agglomerative clustering of the sorted list to two clusters
-  Robust,  // cadseg default: flat-neighbourhood faces sparse, then Otsu on the others' sorted log m (split.cpp)
+  Robust,  // cadseg default: flat-neighbourhood faces sparse, Otsu on the others' sorted log m, then
+           // doubly curved faces above the line dense (split.cpp)
 };
 
 struct SplitParams {
@@ -40,6 +41,32 @@ struct SplitParams {
   double flat_deg = 0.5;
   uint32_t flat_rings = 2;
   double flat_smooth_deg = 40.0;
+  // cadseg, robust rule: a face the line put on the sparse side, not flat,
+  // is dense when its neighbourhood on the sparse side is doubly curved:
+  // the unit normals of the faces within doubly_curved_rings rings (reached
+  // across edges below doubly_curved_smooth_deg, through sparse-side faces
+  // only, so a cylinder strip ending at a dense fillet keeps its own circle)
+  // have a covariance whose smallest eigenvalue is above
+  // doubly_curved_ratio times the middle one, and their RMS distance from
+  // the plane of their best Gauss circle is above doubly_curved_min_deg
+  // (degrees; finely meshed cylinders' tessellation noise stays below). A
+  // developable surface's normals (plane, cylinder, cone, extrusion) lie on
+  // one circle; a sphere's, torus's or doubly curved freeform's do not. The
+  // ratio grows with the square of the normals' spread, so the test needs
+  // about 30 degrees of it around the face: it finds blends meshed with
+  // large triangles, whose m is the planes' and strips', and leaves finely
+  // meshed ones to m, which puts them dense already. It sees
+  // neighbourhoods, not surfaces: the faces of a cylinder within the rings
+  // of a coarse blend tangent to it go dense with the blend. 0 = off. Measured with bench/split_quality (GT sparse area
+  // sparse / GT blend area dense, means): real 0.944/0.825 -> 0.901/0.903,
+  // synth 0.963/0.965 -> 0.921/0.988, genuine 0.904/1.000 unchanged. The
+  // shares trade along one curve with the settings (ratio 0.01 / 0.05,
+  // rings 2 / 4: see the issue 3 note). The pipeline does not send these
+  // faces to §5 (PipelineParams::doubly_curved_to_dense).
+  double doubly_curved_ratio = 0.02;
+  uint32_t doubly_curved_rings = 3;
+  double doubly_curved_min_deg = 0.1;
+  double doubly_curved_smooth_deg = 30.0;
   // Manual dividing line (paper Fig. 9): natural log of m in the scaled
   // mesh; faces with log m below it are dense. Overrides the rule.
   std::optional<double> log_m_threshold;
@@ -57,6 +84,7 @@ struct SplitResult {
   std::vector<uint32_t> degenerate;// faces with a zero-length edge or zero area
   size_t dense_count = 0;
   size_t flat_sparse = 0;          // faces the flat-neighbourhood test made sparse
+  std::vector<uint32_t> doubly_curved;  // faces the doubly-curved test made dense, ascending
 };
 
 // mesh must be in the scaled frame (normalized()). Deterministic.

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <string>
 
+#include <Eigen/Dense>
+
 #include "cadseg/error.h"
 #include "cadseg/split.h"
 #include "cluster/split_rules.h"
@@ -99,6 +101,9 @@ size_t otsuDividingIndex(const std::vector<double>& v, const std::vector<double>
 // neighbourhood turns: curved strips against blends. Area weights to a power
 // γ trade one side for the other there (real/: sparse 0.944 / dense 0.824 at
 // γ = 0, 0.918 / 0.861 at 0.5, 0.855 / 0.921 at 1); no γ gives both 0.9.
+// What the line cannot see, blends meshed as coarsely as the strips, the
+// doubly-curved test after it finds (SplitParams::doubly_curved_ratio):
+// real/ 0.901 / 0.903 with it.
 size_t robustDividingIndex(const std::vector<double>& v, const std::vector<double>&) {
   return otsuDividingIndex(v, {});
 }
@@ -396,10 +401,39 @@ size_t paperDividingIndex(const std::vector<double>& v) {
 
 namespace detail {
 
+// Walks the faces within `rings` edge rings of f, reached across edges whose
+// dihedral angle is below the smooth limit (cos_smooth, on the unit normals
+// n) and, where `allowed` is given, only through allowed faces; calls
+// visit(h) for each face reached (not f itself) until it returns false.
+// stamp (one entry per face, holding no f before the call) marks the faces
+// reached, so each face's walk is its own and the result does not depend on
+// the order of the faces.
+template <class Visit>
+void walkSmoothRings(const Adjacency& adj, const std::vector<Vec3>& n, uint32_t f, uint32_t rings, double cos_smooth,
+                     const std::vector<uint8_t>* allowed, std::vector<uint32_t>& stamp, std::vector<uint32_t>& cur,
+                     std::vector<uint32_t>& next, Visit&& visit) {
+  bool go = true;
+  cur.assign(1, f);
+  stamp[f] = f;
+  for (uint32_t ring = 0; ring < rings && go && !cur.empty(); ++ring) {
+    next.clear();
+    for (uint32_t g : cur) {
+      adj.forEachNeighbour(g, [&](uint32_t h, uint32_t, uint32_t) {
+        if (!go || stamp[h] == f || norm2(n[h]) == 0 || (allowed && !(*allowed)[h])) return;
+        if (dot(n[g], n[h]) < cos_smooth) return;  // across a crease: another surface
+        stamp[h] = f;
+        go = visit(h);
+        next.push_back(h);
+      });
+      if (!go) break;
+    }
+    cur.swap(next);
+  }
+}
+
 // The flat-neighbourhood test of SplitParams::flat_deg; returns the flat
 // faces ascending (a face needs at least one smooth neighbour to count as
-// flat). Each face's rings are walked on its own (a stamp per face), so the
-// result does not depend on the order of the faces.
+// flat).
 std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p) {
   const size_t nf = scaled.numFaces();
   const std::vector<Vec3> n = faceNormals(scaled);
@@ -410,25 +444,51 @@ std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const 
     if (norm2(n[f]) == 0) continue;
     bool flat = true;
     size_t reached = 0;
-    cur.assign(1, f);
-    stamp[f] = f;
-    for (uint32_t ring = 0; ring < p.flat_rings && flat && !cur.empty(); ++ring) {
-      next.clear();
-      for (uint32_t g : cur) {
-        adj.forEachNeighbour(g, [&](uint32_t h, uint32_t, uint32_t) {
-          if (!flat || stamp[h] == f || norm2(n[h]) == 0) return;
-          if (dot(n[g], n[h]) < cos_smooth) return;  // across a crease: another surface
-          stamp[h] = f;
-          ++reached;
-          if (dot(n[f], n[h]) < cos_flat) flat = false;
-          next.push_back(h);
-        });
-        if (!flat) break;
-      }
-      cur.swap(next);
-    }
+    walkSmoothRings(adj, n, f, p.flat_rings, cos_smooth, nullptr, stamp, cur, next, [&](uint32_t h) {
+      ++reached;
+      flat = dot(n[f], n[h]) >= cos_flat;
+      return flat;
+    });
     // A face with no smooth neighbour gives no evidence: m decides.
     if (flat && reached > 0) out.push_back(f);
+  }
+  return out;
+}
+
+// The doubly-curved test of SplitParams::doubly_curved_ratio. The normals of
+// a developable surface (plane, cylinder, cone, extrusion) lie on one circle
+// of the Gauss sphere, so their covariance's smallest eigenvalue is zero; a
+// sphere's, a torus's or a doubly curved freeform's spread two ways.
+std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p,
+                                        const std::vector<uint8_t>& candidate) {
+  const size_t nf = scaled.numFaces();
+  const std::vector<Vec3> n = faceNormals(scaled);
+  const double cos_smooth = std::cos(p.doubly_curved_smooth_deg * M_PI / 180.0);
+  const double min_rms = std::sin(p.doubly_curved_min_deg * M_PI / 180.0);
+  std::vector<uint32_t> stamp(nf, kNone), cur, next, out, ring;
+  for (uint32_t f = 0; f < nf; ++f) {
+    if (!candidate[f] || norm2(n[f]) == 0) continue;
+    ring.assign(1, f);
+    walkSmoothRings(adj, n, f, p.doubly_curved_rings, cos_smooth, &candidate, stamp, cur, next, [&](uint32_t h) {
+      ring.push_back(h);
+      return true;
+    });
+    if (ring.size() < 4) continue;  // three normals always lie on a circle
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (uint32_t g : ring) mean += Eigen::Vector3d(n[g].x, n[g].y, n[g].z);
+    mean /= static_cast<double>(ring.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (uint32_t g : ring) {
+      const Eigen::Vector3d d = Eigen::Vector3d(n[g].x, n[g].y, n[g].z) - mean;
+      cov += d * d.transpose();
+    }
+    cov /= static_cast<double>(ring.size());
+    // Ascending; ev[0] is the mean squared distance of the normals from the
+    // plane of their best circle.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov, Eigen::EigenvaluesOnly);  // closed form for 3x3
+    const Eigen::Vector3d ev = es.eigenvalues();
+    if (ev[1] > 0 && ev[0] > p.doubly_curved_ratio * ev[1] && ev[0] > min_rms * min_rms) out.push_back(f);
   }
   return out;
 }
@@ -452,6 +512,11 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     throw Error("split: tiny_area must be a finite number >= 0 (paper: 1e-5)");
   if (p.log_m_threshold && !std::isfinite(*p.log_m_threshold))
     throw Error("split: the manual dividing value of log m must be finite");
+  if (!(p.doubly_curved_ratio >= 0) || !std::isfinite(p.doubly_curved_ratio))
+    throw Error("split: doubly_curved_ratio must be a finite number >= 0 (0 = off; 0.02 measured)");
+  if (!(p.doubly_curved_min_deg >= 0 && p.doubly_curved_min_deg < 90) ||
+      !(p.doubly_curved_smooth_deg > 0 && p.doubly_curved_smooth_deg <= 180))
+    throw Error("split: doubly_curved_min_deg must be in [0, 90) and doubly_curved_smooth_deg in (0, 180] degrees");
   const size_t nf = scaled.numFaces();
   if (adj.pair.size() != 3 * nf)
     throw Error("split: the adjacency does not belong to this mesh (rebuild it with buildAdjacency)");
@@ -504,6 +569,12 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
                                             sorted.begin());
   }
   for (size_t i = 0; i < r.threshold_index; ++i) r.dense[r.order[i]] = 1;
+  std::vector<uint8_t> sparse_curved;  // doubly-curved test candidates, decided below
+  if (!p.log_m_threshold && p.rule == SplitRule::Robust && p.doubly_curved_ratio > 0) {
+    sparse_curved.assign(nf, 0);
+    for (size_t i = r.threshold_index; i < r.order.size(); ++i) sparse_curved[r.order[i]] = 1;
+    for (uint32_t f : flat) sparse_curved[f] = 0;
+  }
 
   // Left-out faces: by default, a tiny face goes by its own log m against the
   // dividing value (it only stays out of the clustering, which it would
@@ -559,6 +630,16 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   for (uint32_t f : flat) {
     r.flat_sparse += r.dense[f];
     r.dense[f] = 0;
+  }
+  // The doubly-curved test: a curved face the line put on the sparse side
+  // whose neighbourhood on that side is not developable is a blend meshed
+  // with large triangles. The walk stays on the sparse side so that a
+  // cylinder strip ending at a (dense) fillet torus keeps its own circle.
+  if (!sparse_curved.empty()) {
+    for (size_t f = 0; f < nf; ++f)
+      if (r.dense[f]) sparse_curved[f] = 0;  // left-out faces decided dense
+    r.doubly_curved = detail::doublyCurvedFaces(scaled, adj, p, sparse_curved);
+    for (uint32_t f : r.doubly_curved) r.dense[f] = 1;
   }
   r.dense_count = static_cast<size_t>(std::count(r.dense.begin(), r.dense.end(), uint8_t{1}));
   return r;

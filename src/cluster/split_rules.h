@@ -51,4 +51,9 @@ size_t otsuDividingIndex(const std::vector<double>& sorted_log_m, const std::vec
 // Faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
 std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p);
 
+// Faces among `candidate` (one flag per face) whose neighbourhood among the
+// candidates is doubly curved (SplitParams::doubly_curved_ratio), ascending.
+std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p,
+                                        const std::vector<uint8_t>& candidate);
+
 }  // namespace cadseg::detail

@@ -9,6 +9,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cadseg/split.h"
+#include "cadseg/weld.h"
 #include "cluster/split_rules.h"
 
 using namespace cadseg;
@@ -293,4 +294,165 @@ TEST(LogMetric, SameBitsAsTheDefinitionAndAreas) {
     const double expect = lmin > 0 && ar > 0 ? std::log(ar) + std::log(lmax / lmin) : kDegenerateLogM;
     EXPECT_EQ(lm[f], expect) << f;
   }
+}
+
+namespace {
+
+// An indexed nu x nv grid of a parametric surface over [0,1]^2, two
+// triangles per quad (shared vertices, so the faces are edge-adjacent).
+template <class F>
+Mesh gridSurface(uint32_t nu, uint32_t nv, F&& point) {
+  Mesh m;
+  for (uint32_t j = 0; j <= nv; ++j)
+    for (uint32_t i = 0; i <= nu; ++i) m.positions.push_back(point(double(i) / nu, double(j) / nv));
+  auto id = [&](uint32_t i, uint32_t j) { return j * (nu + 1) + i; };
+  for (uint32_t j = 0; j < nv; ++j)
+    for (uint32_t i = 0; i < nu; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+size_t doublyCurvedCount(const Mesh& m, const SplitParams& p = {}) {
+  const Mesh s = normalized(m);
+  const Adjacency adj = buildAdjacency(s);
+  return detail::doublyCurvedFaces(s, adj, p, std::vector<uint8_t>(s.numFaces(), 1)).size();
+}
+
+// The faces of gridSurface(nu, nv) off the grid's border, whose rings are
+// whole, and how many of them the test finds.
+size_t interiorFaces(uint32_t nu, uint32_t nv) { return 2 * size_t(nu - 2) * (nv - 2); }
+size_t doublyCurvedInterior(const Mesh& m, uint32_t nu, uint32_t nv, const SplitParams& p = {}) {
+  const Mesh s = normalized(m);
+  const Adjacency adj = buildAdjacency(s);
+  size_t n = 0;
+  for (uint32_t f : detail::doublyCurvedFaces(s, adj, p, std::vector<uint8_t>(s.numFaces(), 1))) {
+    const uint32_t i = (f / 2) % nu, j = (f / 2) / nu;
+    n += i > 0 && i + 1 < nu && j > 0 && j + 1 < nv;
+  }
+  return n;
+}
+
+}  // namespace
+
+// The doubly-curved test (SplitParams::doubly_curved_ratio) on grids as
+// coarse as CAD exports mesh blends (15 degree cells): the normals of
+// developable surfaces lie on one Gauss circle, whatever the triangle shape
+// (plane, cylinder, cone, a sine extrusion); those of a sphere or torus
+// patch do not. The test finds a spread of the normals of about 30 degrees
+// or more around a face (the ratio grows with the square of the spread), so
+// on these grids it takes nearly every face off the border, and most on it
+// (a border face's ring is one-sided).
+TEST(DoublyCurved, DevelopableNeverSphereAndTorusAlways) {
+  const double pi = M_PI;
+  const Mesh cylinder = gridSurface(12, 3, [&](double u, double v) {
+    return Vec3{std::cos(u * pi), std::sin(u * pi), 2 * v};
+  });
+  const Mesh cone = gridSurface(12, 3, [&](double u, double v) {
+    const double r = 1 + v;
+    return Vec3{r * std::cos(u * pi), r * std::sin(u * pi), 1.5 * v};
+  });
+  const Mesh extrusion = gridSurface(16, 2, [&](double u, double v) {
+    return Vec3{4 * u, 0.5 * std::sin(2 * pi * u), 3 * v};
+  });
+  const Mesh plane = gridSurface(6, 6, [&](double u, double v) { return Vec3{u, v * v, 0}; });
+  EXPECT_EQ(doublyCurvedCount(cylinder), 0u);
+  EXPECT_EQ(doublyCurvedCount(cone), 0u);
+  EXPECT_EQ(doublyCurvedCount(extrusion), 0u);
+  EXPECT_EQ(doublyCurvedCount(plane), 0u);
+
+  const Mesh sphere = gridSurface(6, 6, [&](double u, double v) {
+    const double lon = u * pi / 2, lat = (v - 0.5) * pi / 2;
+    return Vec3{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  });
+  const Mesh torus = gridSurface(12, 12, [&](double u, double v) {
+    const double a = u * pi, b = v * pi - pi / 2;  // the outer half of the tube
+    const double r = 3 + std::cos(b);
+    return Vec3{r * std::cos(a), r * std::sin(a), std::sin(b)};
+  });
+  EXPECT_GE(doublyCurvedInterior(sphere, 6, 6), interiorFaces(6, 6) * 9 / 10);
+  EXPECT_EQ(doublyCurvedInterior(torus, 12, 12), interiorFaces(12, 12));
+  EXPECT_GE(doublyCurvedCount(sphere), sphere.numFaces() * 3 / 4);
+  EXPECT_GE(doublyCurvedCount(torus), torus.numFaces() * 3 / 4);
+  // A stricter ratio leaves the sphere: over a small spread any cap of
+  // normals is near a plane.
+  SplitParams strict;
+  strict.doubly_curved_ratio = 0.5;
+  EXPECT_EQ(doublyCurvedCount(sphere, strict), 0u);
+}
+
+// doubly_curved_min_deg: a finely meshed cylinder whose vertices are off its
+// rulings (faces across three rulings tilt slightly off the Gauss circle)
+// stays developable by the floor, and is taken without it.
+TEST(DoublyCurved, TessellationNoiseStaysBelowTheFloor) {
+  const double pi = M_PI;
+  const uint32_t nu = 64, nv = 8;
+  const Mesh cylinder = gridSurface(nu, nv, [&](double u, double v) {
+    const double i = u * nu, j = v * nv;
+    const double jitter = (i > 0 && i < nu) ? 0.3 * std::sin(7 * i + 3 * j) : 0.0;
+    const double a = (i + jitter) / nu * pi / 2;
+    return Vec3{std::cos(a), std::sin(a), 0.5 * v};
+  });
+  EXPECT_EQ(doublyCurvedCount(cylinder), 0u);
+  SplitParams no_floor;
+  no_floor.doubly_curved_min_deg = 0;
+  EXPECT_GT(doublyCurvedCount(cylinder, no_floor), 0u);
+}
+
+// In the split: a coarse sphere cap on a cylinder, beside a finely meshed
+// sphere. The line puts the fine sphere dense and the cylinder and the
+// coarse cap (large triangles) sparse; the doubly-curved test then takes
+// the cap. It sees neighbourhoods, not surfaces: the cylinder faces within
+// doubly_curved_rings of the cap see the cap's normals too and go with it
+// (a known cost, measured on the shared data as the sparse share's drop);
+// the rows beyond stay sparse.
+TEST(DoublyCurved, TakesACoarseCapAndOnlyTheNearRowsOfItsCylinder) {
+  const double pi = M_PI;
+  const uint32_t nu = 24, rows = 8;
+  auto append = [](Mesh& m, const Mesh& part) {
+    const uint32_t base = static_cast<uint32_t>(m.positions.size());
+    for (const Vec3& p : part.positions) m.positions.push_back(p);
+    for (const auto& t : part.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  };
+  // Cylinder r = 1 along z in [-4, 0] in 8 rows; above it a cap up to 81
+  // degrees of latitude in 4 rows, on the same u spacing.
+  Mesh m = gridSurface(nu, rows, [&](double u, double v) {
+    return Vec3{std::cos(2 * pi * u), std::sin(2 * pi * u), -4 + 4 * v};
+  });
+  const size_t cyl_faces = m.numFaces();
+  append(m, gridSurface(nu, 4, [&](double u, double v) {
+    const double lat = v * pi / 2 * 0.9;
+    return Vec3{std::cos(lat) * std::cos(2 * pi * u), std::cos(lat) * std::sin(2 * pi * u), std::sin(lat)};
+  }));
+  const size_t coarse_faces = m.numFaces();
+  append(m, gridSurface(96, 48, [&](double u, double v) {
+    const double lon = 2 * pi * u, lat = (v - 0.5) * pi * 0.9;
+    return Vec3{5 + std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  }));
+  const Mesh welded = weld(m).mesh;
+  ASSERT_EQ(welded.numFaces(), m.numFaces());
+  const Mesh s = normalized(welded);
+  const Adjacency adj = buildAdjacency(s);
+  auto count = [&](const SplitResult& r, size_t a, size_t b) {
+    size_t n = 0;
+    for (size_t f = a; f < b; ++f) n += r.dense[f];
+    return n;
+  };
+  const SplitParams defaults;
+  const SplitResult on = splitSparseDense(s, adj);
+  // Cylinder rows (2 nu faces each, row 0 at the bottom) farther from the
+  // cap than the test's rings: all sparse.
+  const size_t far_rows = rows - defaults.doubly_curved_rings;
+  EXPECT_EQ(count(on, 0, 2 * nu * far_rows), 0u);
+  // The cap, but for faces at its open top and its seam (one-sided rings).
+  EXPECT_GE(count(on, cyl_faces, coarse_faces), (coarse_faces - cyl_faces) * 8 / 10);
+  EXPECT_EQ(count(on, coarse_faces, s.numFaces()), s.numFaces() - coarse_faces);
+  EXPECT_EQ(on.doubly_curved.size(), count(on, 0, coarse_faces));
+  SplitParams off;
+  off.doubly_curved_ratio = 0;
+  const SplitResult r0 = splitSparseDense(s, adj, off);
+  EXPECT_TRUE(r0.doubly_curved.empty());
+  EXPECT_EQ(count(r0, 0, coarse_faces), 0u);  // the line alone leaves the cap sparse
+  EXPECT_EQ(count(r0, coarse_faces, s.numFaces()), s.numFaces() - coarse_faces);
 }
