@@ -50,6 +50,8 @@ void checkParams(const PipelineParams& p) {
   positive(p.typing.merge_factor, "typing.merge_factor");
   if (!(p.typing.absorb_area >= 0 && p.typing.absorb_area < 1))
     throw Error("parameter typing.absorb_area must be in [0, 1)");
+  if (!(p.typing.blend_failure_share >= 0 && p.typing.blend_failure_share <= 1))
+    throw Error("parameter typing.blend_failure_share must be in [0, 1] (default 0.125)");
   if (p.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
 }
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
 #include "cadseg/synth.h"
@@ -96,4 +97,51 @@ TEST(Pipeline, DoublyCurvedFacesGoToSparseUnlessAsked) {
   const Segmentation moved = segment(mesh, to_dense);
   EXPECT_EQ(moved.stats.f_d, dense);
   EXPECT_NE(moved.region_of_face, ref.region_of_face);
+}
+
+// Parameters the pipeline checks before it runs: each bad value is an Error
+// that names it, never a crash or a silent clamp.
+TEST(Pipeline, RejectsBadParams) {
+  const Mesh mesh = makeFixture("box").mesh;
+  auto rejects = [&](const PipelineParams& p, const char* name) {
+    try {
+      segment(mesh, p);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  PipelineParams p;
+  p.typing.fit_rel_tol = 0;
+  rejects(p, "fit_rel_tol");
+  p = {};
+  p.typing.absorb_area = 1;
+  rejects(p, "absorb_area");
+  for (double bad : {-0.5, 1.5, std::nan("")}) {
+    p = {};
+    p.typing.blend_failure_share = bad;
+    rejects(p, "blend_failure_share");
+  }
+  p = {};
+  p.split.doubly_curved_ratio = -1;
+  rejects(p, "doubly_curved_ratio");
+  p = {};
+  p.threads = -1;
+  rejects(p, "threads");
+  EXPECT_NO_THROW(segment(mesh, PipelineParams{}));
+}
+
+// typing.row_max_chain bounds the torus-row chain walk: at 1 (the merging
+// pair alone) no chain of three rows is ever formed, and the boss fillet's
+// cone rows stay apart, as with the row merging off.
+TEST(Pipeline, RowChainWalkLengthIsTheParameter) {
+  const Fixture fx = makeFixture("filleted_block");
+  int32_t torus = -1;
+  for (size_t s = 0; s < fx.numSegments(); ++s)
+    if (fx.segment_prim[s].type == SurfaceType::Torus) torus = static_cast<int32_t>(s);
+  ASSERT_GE(torus, 0);
+  EXPECT_GE(bestIoU(fx, segment(fx.mesh)).at(torus).iou, 0.9);
+  PipelineParams short_walk;
+  short_walk.typing.row_max_chain = 1;
+  EXPECT_LT(bestIoU(fx, segment(fx.mesh, short_walk))[torus].iou, 0.5);
 }

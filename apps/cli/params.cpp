@@ -112,6 +112,8 @@ void visitParams(P& p, V&& v) {
     "typing: chains of at least three smooth coaxial cone rows that one torus fits exactly become that torus");
   v("typing", "row_turn_deg", "--row-turn-deg", p.typing.row_turn_deg,
     "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
+  v("typing", "row_max_chain", nullptr, p.typing.row_max_chain,
+    "typing: the torus-row chain walk stops when each side of the merging pair holds this many pieces");
   v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
     "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
   v("typing", "exact_abs_tol", nullptr, p.typing.exact_abs_tol,
@@ -123,7 +125,9 @@ void visitParams(P& p, V&& v) {
   v("typing", "blend_min_faces", nullptr, p.typing.blend_min_faces,
     "typing: a grown sphere or torus is kept with at least this many faces");
   v("typing", "blend_max_failures", nullptr, p.typing.blend_max_failures,
-    "typing: failed blend seeds in a row that end a region's search");
+    "typing: failed blend seeds in a row that end a region's search (at least; see blend_failure_share)");
+  v("typing", "blend_failure_share", nullptr, p.typing.blend_failure_share,
+    "typing: ...or this share of the region's faces, when more");
   v("typing", "blend_developable_ratio", nullptr, p.typing.blend_developable_ratio,
     "typing: a seed ring whose normal covariance's smallest/largest eigenvalue is at most this is developable");
   v("typing", "blend_seed_tol_factor", nullptr, p.typing.blend_seed_tol_factor,

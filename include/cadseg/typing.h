@@ -59,6 +59,11 @@ struct TypingParams {
   // most this: a torus's rows turn by one chord angle (OCCT: at most 0.5 rad),
   // a countersink's cone meets its hole's cylinder at a crease (45 degrees).
   double row_turn_deg = 30.0;
+  // The chain is walked from the merging pair along the profile until each
+  // side holds this many pieces, the pair's own included (bounds the work: a
+  // torus's rows are seldom more; each run of the chain is tried longest
+  // first). 1: the pair alone, so no chain forms.
+  uint32_t row_max_chain = 12;
   // ...and only when the torus (or sphere) fits the chain's vertices to an
   // RMS of at most max(exact_abs_tol, this times the chain's size): exact up
   // to float noise. The same "exact" tolerance serves blend growing and the
@@ -70,8 +75,9 @@ struct TypingParams {
   // Blend growing in freeform regions of at least blend_min_region_faces
   // faces (0 disables): spheres and tori seeded from blend_seed_rings rings
   // around a face, fitted and grown to CAD precision (row_fit_rel_tol), kept
-  // with at least blend_min_faces faces; max(blend_max_failures, faces / 8)
-  // failed seeds in a row end a region's search.
+  // with at least blend_min_faces faces; max(blend_max_failures,
+  // blend_failure_share x faces) failed seeds in a row end a region's search
+  // (bounds the work on a region with no blend in it).
   // Measured (seg_miou; pooled best IoU of GT sphere/torus/freeform
   // segments): real 0.913 -> 0.924 (0.715 -> 0.762), synth 0.924 -> 0.939
   // (0.787 -> 0.851), genuine unchanged; 2 or 4 seed rings do less well.
@@ -79,6 +85,7 @@ struct TypingParams {
   uint32_t blend_seed_rings = 3;
   uint32_t blend_min_faces = 12;
   uint32_t blend_max_failures = 64;
+  double blend_failure_share = 0.125;
   // A seed ring whose face normals' covariance has its smallest eigenvalue at
   // most this times its largest is developable (normals on one Gauss circle:
   // a plane, cylinder or cone strip) and seeds nothing.

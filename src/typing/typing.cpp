@@ -329,7 +329,8 @@ std::vector<std::vector<uint32_t>> splitBySparse(const Mesh& m, const std::vecto
 // (curved_normal_deg), is refitted and grown once more. Kept with at least
 // blend_min_faces faces. Returns the grown pieces, then the connected
 // leftovers; empty when nothing grew. Each face seeds at most once;
-// max(blend_max_failures, faces / 8) failures in a row end it.
+// max(blend_max_failures, blend_failure_share x faces) failures in a row
+// end it.
 std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& adj, const std::vector<uint32_t>& faces,
                                               const TypingParams& p) {
   const uint32_t n = uint32_t(faces.size());
@@ -362,7 +363,8 @@ std::vector<std::vector<uint32_t>> growBlends(const Mesh& m, const Adjacency& ad
     return faceNormalDeg(m, f, pr) <= p.curved_normal_deg;
   };
   uint32_t failures = 0;
-  const uint32_t max_failures = std::max(p.blend_max_failures, n / 8);
+  const double share = std::clamp(p.blend_failure_share, 0.0, 1.0);  // NaN-safe below: checked by the pipeline
+  const uint32_t max_failures = std::max(p.blend_max_failures, static_cast<uint32_t>(share * n));
   for (uint32_t seed = 0; seed < n && failures < max_failures; ++seed) {
     if (owner[seed] >= 0 || tried[seed]) continue;
     std::vector<uint32_t> ring{seed}, cur{seed}, next;
@@ -773,8 +775,13 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
   // A root's primitive is that of its largest member.
   std::vector<Primitive> prim(nreg);
   for (int32_t r = 0; r < nreg; ++r) prim[r] = typed[r].fit;
+  // Per root: the regions united into it, for the row-chain walk below.
+  std::vector<std::vector<int32_t>> united(nreg);
+  for (int32_t r = 0; r < nreg; ++r) united[r].assign(1, r);
   auto unite = [&](int32_t small, int32_t big) {
     parent[small] = big;
+    united[big].insert(united[big].end(), united[small].begin(), united[small].end());
+    std::vector<int32_t>().swap(united[small]);
     area[big] += area[small];
     gfaces[big].insert(gfaces[big].end(), gfaces[small].begin(), gfaces[small].end());
     std::vector<uint32_t>().swap(gfaces[small]);
@@ -790,11 +797,13 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
   auto mergeRowChain = [&](int32_t big, int32_t small, const std::map<int32_t, std::vector<int32_t>>& nbr) {
     const Primitive axis_of = prim[big];
     auto rowsOf = [&](int32_t r) { return prim[r].type == SurfaceType::Torus ? 3 : 1; };
+    // The distinct roots next to root r (the caller only needs the set).
     auto chainNbrs = [&](int32_t r) {
       std::vector<int32_t> out;
-      for (const auto& [k, list] : nbr) {
-        if (find(k) != r) continue;
-        for (int32_t o : list) {
+      for (int32_t k : united[r]) {
+        const auto it = nbr.find(k);
+        if (it == nbr.end()) continue;
+        for (int32_t o : it->second) {
           const int32_t q = find(o);
           if (q == r || std::find(out.begin(), out.end(), q) != out.end()) continue;
           if (rowLike(prim[q]) && coaxial(axis_of, prim[q]))
@@ -804,12 +813,11 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, std::vector<int32_
       return out;
     };
     // Walk both ways from the big-small link; give up on branching chains.
-    constexpr size_t kMaxChain = 12;
     std::vector<int32_t> left{big}, right{small};
     for (std::vector<int32_t>* side : {&left, &right}) {
       int32_t prev = side == &left ? small : big;
       int32_t cur = side->back();
-      while (side->size() < kMaxChain) {
+      while (side->size() < p.row_max_chain) {
         std::vector<int32_t> nx = chainNbrs(cur);
         nx.erase(std::remove(nx.begin(), nx.end(), prev), nx.end());
         if (nx.size() > 1) return false;

@@ -179,6 +179,17 @@ TEST(Split, RejectsBadParams) {
   p = SplitParams{};
   p.log_m_threshold = std::nan("");
   EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  for (double bad : {-0.1, std::nan(""), HUGE_VAL}) {
+    p = SplitParams{};
+    p.doubly_curved_ratio = bad;
+    EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  }
+  p = SplitParams{};
+  p.doubly_curved_min_deg = 90;
+  EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  p = SplitParams{};
+  p.doubly_curved_smooth_deg = 0;
+  EXPECT_THROW(splitSparseDense(m, adj, p), Error);
   Adjacency wrong;
   EXPECT_THROW(splitSparseDense(m, wrong, SplitParams{}), Error);
 }
