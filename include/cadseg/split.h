@@ -57,9 +57,10 @@ struct SplitParams {
   // large triangles, whose m is the planes' and strips', and leaves finely
   // meshed ones to m, which puts them dense already. It sees
   // neighbourhoods, not surfaces: the faces of a cylinder within the rings
-  // of a coarse blend tangent to it go dense with the blend. 0 = off. Measured with bench/split_quality (GT sparse area
-  // sparse / GT blend area dense, means): real 0.944/0.825 -> 0.901/0.903,
-  // synth 0.963/0.965 -> 0.921/0.988, genuine 0.904/1.000 unchanged. The
+  // of a coarse blend tangent to it go dense with the blend. 0 = off.
+  // Measured with bench/split_quality (GT sparse area sparse / GT blend area
+  // dense, means): real 0.944/0.825 -> 0.901/0.903, synth 0.963/0.965 ->
+  // 0.921/0.988, genuine 0.904/1.000 unchanged. The
   // shares trade along one curve with the settings (ratio 0.01 / 0.05,
   // rings 2 / 4: see the issue 3 note). The pipeline does not send these
   // faces to §5 (PipelineParams::doubly_curved_to_dense).

@@ -569,12 +569,6 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
                                             sorted.begin());
   }
   for (size_t i = 0; i < r.threshold_index; ++i) r.dense[r.order[i]] = 1;
-  std::vector<uint8_t> sparse_curved;  // doubly-curved test candidates, decided below
-  if (!p.log_m_threshold && p.rule == SplitRule::Robust && p.doubly_curved_ratio > 0) {
-    sparse_curved.assign(nf, 0);
-    for (size_t i = r.threshold_index; i < r.order.size(); ++i) sparse_curved[r.order[i]] = 1;
-    for (uint32_t f : flat) sparse_curved[f] = 0;
-  }
 
   // Left-out faces: by default, a tiny face goes by its own log m against the
   // dividing value (it only stays out of the clustering, which it would
@@ -635,9 +629,11 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   // whose neighbourhood on that side is not developable is a blend meshed
   // with large triangles. The walk stays on the sparse side so that a
   // cylinder strip ending at a (dense) fillet torus keeps its own circle.
-  if (!sparse_curved.empty()) {
-    for (size_t f = 0; f < nf; ++f)
-      if (r.dense[f]) sparse_curved[f] = 0;  // left-out faces decided dense
+  // Candidates: the clustered faces above the line, less the flat ones.
+  if (!p.log_m_threshold && p.rule == SplitRule::Robust && p.doubly_curved_ratio > 0) {
+    std::vector<uint8_t> sparse_curved(nf, 0);
+    for (size_t i = r.threshold_index; i < r.order.size(); ++i) sparse_curved[r.order[i]] = 1;
+    for (uint32_t f : flat) sparse_curved[f] = 0;
     r.doubly_curved = detail::doublyCurvedFaces(scaled, adj, p, sparse_curved);
     for (uint32_t f : r.doubly_curved) r.dense[f] = 1;
   }
