@@ -36,6 +36,11 @@ void visitParams(P& p, V&& v) {
   v("split", "doubly_curved_smooth_deg", nullptr, p.split.doubly_curved_smooth_deg,
     "§3, robust rule: the doubly-curved test's neighbourhood stops at edges with a dihedral angle of at least this "
     "(degrees)");
+  v("split", "doubly_curved_plane_faces", nullptr, p.split.doubly_curved_plane_faces,
+    "§3, robust rule: a face connected to at least this many faces (itself included) within doubly_curved_plane_deg "
+    "of its normal is a plane facet and skips the doubly-curved test (0 = off)");
+  v("split", "doubly_curved_plane_deg", nullptr, p.split.doubly_curved_plane_deg,
+    "§3, robust rule: the plane-facet exemption's normal tolerance (degrees)");
   v("pipeline", "doubly_curved_to_dense", nullptr, p.doubly_curved_to_dense,
     "§3 -> §5: faces the doubly-curved test made dense go to §5 (default: to §4, as their m says)");
   // §4

@@ -58,16 +58,29 @@ struct SplitParams {
   // meshed ones to m, which puts them dense already. It sees
   // neighbourhoods, not surfaces: the faces of a cylinder within the rings
   // of a coarse blend tangent to it go dense with the blend. 0 = off.
-  // Measured with bench/split_quality (GT sparse area sparse / GT blend area
-  // dense, means): real 0.944/0.825 -> 0.901/0.903, synth 0.963/0.965 ->
-  // 0.921/0.988, genuine 0.904/1.000 unchanged. The
-  // shares trade along one curve with the settings (ratio 0.01 / 0.05,
-  // rings 2 / 4: see the issue 3 note). The pipeline does not send these
-  // faces to §5 (PipelineParams::doubly_curved_to_dense).
+  // A plane facet is never tested: a face with at least
+  // doubly_curved_plane_faces faces (itself included) connected to it across
+  // edges, all with normals within doubly_curved_plane_deg of its own, lies
+  // on a plane; a plane ringed by fillets of different axes would otherwise
+  // look doubly curved (its neighbours' normals lie on several great
+  // circles). A curved surface's quad is two coplanar triangles, so the
+  // count starts above two; 0 = off. The angle sits above float32 rounding
+  // of the positions (about 1e-3 degrees) and below any tessellated blend's
+  // step. Measured with bench/split_quality (GT sparse area sparse / GT
+  // blend area dense, means), without the test -> with it (plane facets
+  // exempt): real 0.944/0.825 -> 0.912/0.903, synth 0.963/0.965 ->
+  // 0.942/0.988, genuine 0.904/1.000 unchanged (without the exemption:
+  // real 0.901, synth 0.921 sparse; 3 faces or 0.5 degrees cost blend area
+  // on two real and one synth model). The shares trade along one curve with
+  // the other settings (ratio 0.01 / 0.05, rings 2 / 4: see the issue 3
+  // note). The pipeline does not send these faces to §5
+  // (PipelineParams::doubly_curved_to_dense).
   double doubly_curved_ratio = 0.02;
   uint32_t doubly_curved_rings = 3;
   double doubly_curved_min_deg = 0.1;
   double doubly_curved_smooth_deg = 30.0;
+  uint32_t doubly_curved_plane_faces = 4;
+  double doubly_curved_plane_deg = 0.02;
   // Manual dividing line (paper Fig. 9): natural log of m in the scaled
   // mesh; faces with log m below it are dense. Overrides the rule.
   std::optional<double> log_m_threshold;

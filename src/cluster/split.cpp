@@ -103,7 +103,7 @@ size_t otsuDividingIndex(const std::vector<double>& v, const std::vector<double>
 // γ = 0, 0.918 / 0.861 at 0.5, 0.855 / 0.921 at 1); no γ gives both 0.9.
 // What the line cannot see, blends meshed as coarsely as the strips, the
 // doubly-curved test after it finds (SplitParams::doubly_curved_ratio):
-// real/ 0.901 / 0.903 with it.
+// real/ 0.912 / 0.903 with it.
 size_t robustDividingIndex(const std::vector<double>& v, const std::vector<double>&) {
   return otsuDividingIndex(v, {});
 }
@@ -455,6 +455,49 @@ std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const 
   return out;
 }
 
+// Whether the faces reached from f across edges, through faces whose unit
+// normals are within cos_plane of f's, number at least `want` (f included):
+// f is a facet of a plane, not one of a curved surface's two-triangle quads
+// (SplitParams::doubly_curved_plane_faces). stamp as in walkSmoothRings;
+// the walk stops as soon as the count is reached.
+bool coplanarPatchReaches(const Adjacency& adj, const std::vector<Vec3>& n, uint32_t f, uint32_t want,
+                          double cos_plane, std::vector<uint32_t>& stamp, std::vector<uint32_t>& todo) {
+  size_t patch = 1;
+  stamp[f] = f;
+  todo.assign(1, f);
+  while (!todo.empty() && patch < want) {
+    const uint32_t g = todo.back();
+    todo.pop_back();
+    adj.forEachNeighbour(g, [&](uint32_t h, uint32_t, uint32_t) {
+      if (stamp[h] == f || patch >= want || dot(n[f], n[h]) < cos_plane) return;
+      stamp[h] = f;
+      ++patch;
+      todo.push_back(h);
+    });
+  }
+  return patch >= want;
+}
+
+bool offOneGaussCircle(const std::vector<Vec3>& n, const std::vector<uint32_t>& faces, const SplitParams& p) {
+  if (faces.size() < 4) return false;  // three normals always lie on a circle
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (uint32_t g : faces) mean += Eigen::Vector3d(n[g].x, n[g].y, n[g].z);
+  mean /= static_cast<double>(faces.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (uint32_t g : faces) {
+    const Eigen::Vector3d d = Eigen::Vector3d(n[g].x, n[g].y, n[g].z) - mean;
+    cov += d * d.transpose();
+  }
+  cov /= static_cast<double>(faces.size());
+  // Ascending; ev[0] is the mean squared distance of the normals from the
+  // plane of their best circle.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov, Eigen::EigenvaluesOnly);  // closed form for 3x3
+  const Eigen::Vector3d ev = es.eigenvalues();
+  const double min_rms = std::sin(p.doubly_curved_min_deg * M_PI / 180.0);
+  return ev[1] > 0 && ev[0] > p.doubly_curved_ratio * ev[1] && ev[0] > min_rms * min_rms;
+}
+
 // The doubly-curved test of SplitParams::doubly_curved_ratio. The normals of
 // a developable surface (plane, cylinder, cone, extrusion) lie on one circle
 // of the Gauss sphere, so their covariance's smallest eigenvalue is zero; a
@@ -464,31 +507,19 @@ std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj
   const size_t nf = scaled.numFaces();
   const std::vector<Vec3> n = faceNormals(scaled);
   const double cos_smooth = std::cos(p.doubly_curved_smooth_deg * M_PI / 180.0);
-  const double min_rms = std::sin(p.doubly_curved_min_deg * M_PI / 180.0);
-  std::vector<uint32_t> stamp(nf, kNone), cur, next, out, ring;
+  const double cos_plane = std::cos(p.doubly_curved_plane_deg * M_PI / 180.0);
+  std::vector<uint32_t> stamp(nf, kNone), stamp2(nf, kNone), cur, next, out, ring, todo;
   for (uint32_t f = 0; f < nf; ++f) {
     if (!candidate[f] || norm2(n[f]) == 0) continue;
+    if (p.doubly_curved_plane_faces > 0 && coplanarPatchReaches(adj, n, f, p.doubly_curved_plane_faces, cos_plane,
+                                                                 stamp2, todo))
+      continue;  // a facet of a plane
     ring.assign(1, f);
     walkSmoothRings(adj, n, f, p.doubly_curved_rings, cos_smooth, &candidate, stamp, cur, next, [&](uint32_t h) {
       ring.push_back(h);
       return true;
     });
-    if (ring.size() < 4) continue;  // three normals always lie on a circle
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (uint32_t g : ring) mean += Eigen::Vector3d(n[g].x, n[g].y, n[g].z);
-    mean /= static_cast<double>(ring.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (uint32_t g : ring) {
-      const Eigen::Vector3d d = Eigen::Vector3d(n[g].x, n[g].y, n[g].z) - mean;
-      cov += d * d.transpose();
-    }
-    cov /= static_cast<double>(ring.size());
-    // Ascending; ev[0] is the mean squared distance of the normals from the
-    // plane of their best circle.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(cov, Eigen::EigenvaluesOnly);  // closed form for 3x3
-    const Eigen::Vector3d ev = es.eigenvalues();
-    if (ev[1] > 0 && ev[0] > p.doubly_curved_ratio * ev[1] && ev[0] > min_rms * min_rms) out.push_back(f);
+    if (offOneGaussCircle(n, ring, p)) out.push_back(f);
   }
   return out;
 }
@@ -517,6 +548,8 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   if (!(p.doubly_curved_min_deg >= 0 && p.doubly_curved_min_deg < 90) ||
       !(p.doubly_curved_smooth_deg > 0 && p.doubly_curved_smooth_deg <= 180))
     throw Error("split: doubly_curved_min_deg must be in [0, 90) and doubly_curved_smooth_deg in (0, 180] degrees");
+  if (!(p.doubly_curved_plane_deg >= 0 && p.doubly_curved_plane_deg < 90))
+    throw Error("split: doubly_curved_plane_deg must be in [0, 90) degrees (0.02 measured)");
   const size_t nf = scaled.numFaces();
   if (adj.pair.size() != 3 * nf)
     throw Error("split: the adjacency does not belong to this mesh (rebuild it with buildAdjacency)");

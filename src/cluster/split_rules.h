@@ -56,4 +56,10 @@ std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const 
 std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p,
                                         const std::vector<uint8_t>& candidate);
 
+// The doubly-curved criterion on the unit normals n of `faces` (at least 4;
+// fewer: false): their covariance's smallest eigenvalue above
+// p.doubly_curved_ratio times the middle one and above the square of
+// sin(p.doubly_curved_min_deg).
+bool offOneGaussCircle(const std::vector<Vec3>& n, const std::vector<uint32_t>& faces, const SplitParams& p);
+
 }  // namespace cadseg::detail

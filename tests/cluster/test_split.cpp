@@ -190,6 +190,11 @@ TEST(Split, RejectsBadParams) {
   p = SplitParams{};
   p.doubly_curved_smooth_deg = 0;
   EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  for (double bad : {-1.0, 90.0, std::nan("")}) {
+    p = SplitParams{};
+    p.doubly_curved_plane_deg = bad;
+    EXPECT_THROW(splitSparseDense(m, adj, p), Error);
+  }
   Adjacency wrong;
   EXPECT_THROW(splitSparseDense(m, wrong, SplitParams{}), Error);
 }
@@ -372,6 +377,10 @@ TEST(DoublyCurved, DevelopableNeverSphereAndTorusAlways) {
   EXPECT_EQ(doublyCurvedCount(cone), 0u);
   EXPECT_EQ(doublyCurvedCount(extrusion), 0u);
   EXPECT_EQ(doublyCurvedCount(plane), 0u);
+  SplitParams no_exemption;  // the circle test itself, not the plane facets' exemption
+  no_exemption.doubly_curved_plane_faces = 0;
+  EXPECT_EQ(doublyCurvedCount(plane, no_exemption), 0u);
+  EXPECT_EQ(doublyCurvedCount(cylinder, no_exemption), 0u);
 
   const Mesh sphere = gridSurface(6, 6, [&](double u, double v) {
     const double lon = u * pi / 2, lat = (v - 0.5) * pi / 2;
@@ -391,6 +400,88 @@ TEST(DoublyCurved, DevelopableNeverSphereAndTorusAlways) {
   SplitParams strict;
   strict.doubly_curved_ratio = 0.5;
   EXPECT_EQ(doublyCurvedCount(sphere, strict), 0u);
+}
+
+// doubly_curved_plane_faces: a plane ringed by coarse fillets of two axes
+// (x along one side, y along the next, 15 degree rows, the corner open).
+// Near the corner a plane face's rings reach both fillets, whose normals lie
+// on two great circles: off one circle, so without the exemption the circle
+// test takes those plane faces. As plane facets (a coplanar patch of at
+// least four faces) they are never tested; the fillet rows are two-triangle
+// quads, still tested, and those away from the corner stay developable.
+TEST(DoublyCurved, PlaneFacetsRingedByFilletsStayDevelopable) {
+  const double pi = M_PI, r = 0.5;
+  const uint32_t n = 6, rows = 6;
+  Mesh m = gridSurface(n, n, [&](double u, double v) { return Vec3{u, v, 0}; });
+  const size_t plane_faces = m.numFaces();
+  auto append = [](Mesh& a, const Mesh& b) {
+    const uint32_t base = static_cast<uint32_t>(a.positions.size());
+    for (const Vec3& q : b.positions) a.positions.push_back(q);
+    for (const auto& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  };
+  append(m, gridSurface(n, rows, [&](double u, double v) {  // along x, beyond y = 1
+    const double t = v * pi / 2;
+    return Vec3{u, 1 + r * std::sin(t), -r * (1 - std::cos(t))};
+  }));
+  append(m, gridSurface(rows, n, [&](double u, double v) {  // along y, beyond x = 1
+    const double t = u * pi / 2;
+    return Vec3{1 + r * std::sin(t), v, -r * (1 - std::cos(t))};
+  }));
+  const Mesh welded = weld(m).mesh;
+  ASSERT_EQ(welded.numFaces(), m.numFaces());
+  const Mesh s = normalized(welded);
+  const Adjacency adj = buildAdjacency(s);
+  const std::vector<uint8_t> all(s.numFaces(), 1);
+  auto planeHits = [&](const SplitParams& p) {
+    size_t k = 0;
+    for (uint32_t f : detail::doublyCurvedFaces(s, adj, p, all)) k += f < plane_faces;
+    return k;
+  };
+  SplitParams no_exemption;
+  no_exemption.doubly_curved_plane_faces = 0;
+  EXPECT_GT(planeHits(no_exemption), 0u);  // the fixture has the case
+  EXPECT_EQ(planeHits(SplitParams{}), 0u);
+  // Fillet faces in the first half of each strip (far from the corner):
+  // their rings hold one fillet and the plane, normals on one circle.
+  size_t far_hits = 0;
+  for (uint32_t f : detail::doublyCurvedFaces(s, adj, SplitParams{}, all)) {
+    if (f < plane_faces) continue;
+    const size_t g = f - plane_faces, strip = 2 * size_t(n) * rows;
+    if (g < strip) far_hits += (g / 2) % n < n / 2;           // along x: i is x
+    else far_hits += ((g - strip) / 2) / rows < n / 2;        // along y: j is y
+  }
+  EXPECT_EQ(far_hits, 0u);
+}
+
+// The criterion itself on given normals: any number on one circle (a great
+// one, a cylinder's, or a small one, a cone's) is not doubly curved; a cap
+// of normals is, if it spreads above the floor; three never are.
+TEST(DoublyCurved, OffOneGaussCircleOnGivenNormals) {
+  const double pi = M_PI;
+  auto unit = [](double theta, double phi) {  // polar angle theta from z
+    return Vec3{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+  };
+  std::vector<Vec3> great, small, cap, tiny;
+  for (int i = 0; i < 12; ++i) {
+    great.push_back(unit(pi / 2, i * pi / 18));
+    small.push_back(unit(pi / 3, i * pi / 18));
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      cap.push_back(unit(0.1 + 0.15 * i, 0.15 * j));
+      tiny.push_back(unit(0.1 + 1e-4 * i, 1e-3 * j));  // spread far below doubly_curved_min_deg
+    }
+  auto all = [](const std::vector<Vec3>& v) {
+    std::vector<uint32_t> f(v.size());
+    for (uint32_t i = 0; i < f.size(); ++i) f[i] = i;
+    return f;
+  };
+  const SplitParams p;
+  EXPECT_FALSE(detail::offOneGaussCircle(great, all(great), p));
+  EXPECT_FALSE(detail::offOneGaussCircle(small, all(small), p));
+  EXPECT_TRUE(detail::offOneGaussCircle(cap, all(cap), p));
+  EXPECT_FALSE(detail::offOneGaussCircle(tiny, all(tiny), p));
+  EXPECT_FALSE(detail::offOneGaussCircle(cap, {0, 5, 15}, p));
 }
 
 // doubly_curved_min_deg: a finely meshed cylinder whose vertices are off its
