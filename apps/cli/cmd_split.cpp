@@ -196,7 +196,9 @@ CLI::App* setup(CLI::App& app) {
                   "Robust rule: a curved face above the line is dense when the normals of its neighbours above the "
                   "line within 3 edge rings (across edges under 30 degrees) do not lie on one circle of the Gauss "
                   "sphere: smallest over middle eigenvalue of their covariance above RATIO, and more than 0.1 degree "
-                  "off it: blends meshed with large triangles (0 = off; rings, angles: `cadseg params`, split)")
+                  "off it: blends meshed with large triangles. Plane facets (4 or more connected faces within 0.02 "
+                  "degree of one normal) are never taken (0 = off; rings, angles, the exemption: `cadseg params`, "
+                  "split)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   return cmd;
 }
