@@ -126,12 +126,14 @@ TEST(SplitFixtures, PlanesStaySparseWhateverTheirTriangles) {
 // should come out all sparse, a lone sphere or torus all dense. DISABLED:
 // the default rule (Otsu) and the paper's rule always return two classes,
 // so on these parts a share of one kind goes to the other side. Measured,
-// default rule: the hole cylinders and countersink cones of every plate 0%
-// sparse (plate_mixed 24%; their strips' log m is below all the plane
-// fans'), radial_holes_300 holes 0%; sphere 25% dense, torus 49%. The
-// planes are now sparse on all of them (the flat-neighbourhood test, see
-// above); before it stepped_shaft's planes were 61% sparse, box 77%. Reported
-// on issue 3; run with --gtest_also_run_disabled_tests.
+// default rule (area share on its side): the planes 0.99 to 1 on all;
+// countersink cones 0 (plate_countersinks, plate_mixed, countersink), cone
+// 0.53, cone_shallow 0.62; cylinders: radial_holes_300 0, cylinder256 0.09,
+// stepped_shaft 0.44, plate_counterbores 0.46, plate_bosses 0.74,
+// plate_mixed 0.83, the other plates 1 (their strips' log m is below the
+// plane fans'); sphere 0.25 dense, torus 0.98. Before the flat-neighbourhood
+// test stepped_shaft's planes were 61% sparse, box 77%. Reported on issue 3;
+// run with --gtest_also_run_disabled_tests.
 TEST(SplitFixtures, DISABLED_OneSidedPartsStayOnOneSide) {
   const char* names[] = {"box",          "prism8",           "cylinder256",        "cone",
                          "cone_shallow", "stepped_shaft",    "plate_holes",        "plate_countersinks",
