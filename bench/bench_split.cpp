@@ -137,14 +137,16 @@ void BM_SplitSparseDenseWhole(benchmark::State& st) {
 void BM_FlatFaces(benchmark::State& st) {
   const Mesh& m = mesh();
   const Adjacency adj = buildAdjacency(m);
-  for (auto _ : st) benchmark::DoNotOptimize(detail::flatFaces(m, adj, SplitParams{}).size());
+  const std::vector<Vec3> n = faceNormals(m);
+  for (auto _ : st) benchmark::DoNotOptimize(detail::flatFaces(n, adj, SplitParams{}).size());
 }
 
 void BM_DoublyCurvedAllCandidates(benchmark::State& st) {
   const Mesh& m = mesh();
   const Adjacency adj = buildAdjacency(m);
   const std::vector<uint8_t> all(m.numFaces(), 1);
-  for (auto _ : st) benchmark::DoNotOptimize(detail::doublyCurvedFaces(m, adj, SplitParams{}, all).size());
+  const std::vector<Vec3> n = faceNormals(m);
+  for (auto _ : st) benchmark::DoNotOptimize(detail::doublyCurvedFaces(n, adj, SplitParams{}, all).size());
 }
 
 }  // namespace

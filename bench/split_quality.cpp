@@ -39,6 +39,9 @@ using namespace cadseg;
 
 namespace {
 
+// GT types meant sparse (the analytic developables); the others are blends.
+bool meantSparse(const std::string& t) { return t == "plane" || t == "cylinder" || t == "cone"; }
+
 struct Shares {
   double sparse_ok = NAN, dense_ok = NAN;  // NAN: the model has no such area
 };
@@ -47,8 +50,7 @@ Shares measure(const Mesh& scaled, const std::vector<std::string>& types, const 
   double sp = 0, sp_ok = 0, de = 0, de_ok = 0;
   for (size_t f = 0; f < dense.size(); ++f) {
     const double a = faceArea(scaled, f);
-    const std::string& t = types[f];
-    if (t == "plane" || t == "cylinder" || t == "cone") {
+    if (meantSparse(types[f])) {
       sp += a;
       if (!dense[f]) sp_ok += a;
     } else {
@@ -76,8 +78,7 @@ std::vector<uint8_t> doublyCurvedGtBlends(const Mesh& scaled, const Labels& gt) 
   const std::vector<Vec3> n = faceNormals(scaled);
   std::map<int64_t, std::vector<uint32_t>> segs;
   for (uint32_t f = 0; f < n.size(); ++f) {
-    const std::string& t = gt.types[f];
-    if (t != "plane" && t != "cylinder" && t != "cone" && norm2(n[f]) > 0) segs[gt.ids[f]].push_back(f);
+    if (!meantSparse(gt.types[f]) && norm2(n[f]) > 0) segs[gt.ids[f]].push_back(f);
   }
   std::vector<uint8_t> out(n.size(), 0);
   for (const auto& [id, faces] : segs)
@@ -151,8 +152,7 @@ int main(int argc, char** argv) {
       const std::vector<uint8_t> dc = doublyCurvedGtBlends(scaled, gt);
       double dc_area = 0, dc_ok = 0, blend_area = 0;
       for (size_t f = 0; f < dc.size(); ++f) {
-        const std::string& t = gt.types[f];
-        if (t == "plane" || t == "cylinder" || t == "cone") continue;
+        if (meantSparse(gt.types[f])) continue;
         const double a = faceArea(scaled, f);
         blend_area += a;
         if (dc[f]) { dc_area += a; dc_ok += robust_dense[f] ? a : 0; }

@@ -434,9 +434,8 @@ void walkSmoothRings(const Adjacency& adj, const std::vector<Vec3>& n, uint32_t 
 // The flat-neighbourhood test of SplitParams::flat_deg; returns the flat
 // faces ascending (a face needs at least one smooth neighbour to count as
 // flat).
-std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p) {
-  const size_t nf = scaled.numFaces();
-  const std::vector<Vec3> n = faceNormals(scaled);
+std::vector<uint32_t> flatFaces(const std::vector<Vec3>& n, const Adjacency& adj, const SplitParams& p) {
+  const size_t nf = n.size();
   const double cos_flat = std::cos(p.flat_deg * M_PI / 180.0);
   const double cos_smooth = std::cos(p.flat_smooth_deg * M_PI / 180.0);
   std::vector<uint32_t> stamp(nf, kNone), cur, next, out;
@@ -502,10 +501,9 @@ bool offOneGaussCircle(const std::vector<Vec3>& n, const std::vector<uint32_t>& 
 // a developable surface (plane, cylinder, cone, extrusion) lie on one circle
 // of the Gauss sphere, so their covariance's smallest eigenvalue is zero; a
 // sphere's, a torus's or a doubly curved freeform's spread two ways.
-std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p,
+std::vector<uint32_t> doublyCurvedFaces(const std::vector<Vec3>& n, const Adjacency& adj, const SplitParams& p,
                                         const std::vector<uint8_t>& candidate) {
-  const size_t nf = scaled.numFaces();
-  const std::vector<Vec3> n = faceNormals(scaled);
+  const size_t nf = n.size();
   const double cos_smooth = std::cos(p.doubly_curved_smooth_deg * M_PI / 180.0);
   const double cos_plane = std::cos(p.doubly_curved_plane_deg * M_PI / 180.0);
   std::vector<uint32_t> stamp(nf, kNone), stamp2(nf, kNone), cur, next, out, ring, todo;
@@ -577,6 +575,11 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
   std::vector<double> sorted(r.order.size());
   for (size_t i = 0; i < sorted.size(); ++i) sorted[i] = r.log_m[r.order[i]];
   std::vector<uint32_t> flat;  // robust rule: faces with a flat neighbourhood (sparse)
+  std::vector<Vec3> normals;   // robust rule: unit face normals, computed once for both tests
+  auto faceNormalsOnce = [&]() -> const std::vector<Vec3>& {
+    if (normals.empty() && nf > 0) normals = faceNormals(scaled);
+    return normals;
+  };
   if (p.log_m_threshold) {
     r.threshold_log_m = *p.log_m_threshold;
     r.threshold_index = static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) -
@@ -589,7 +592,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
       // line is drawn among the others (curved strips against blends).
       std::vector<double> curved;
       if (p.flat_deg > 0) {
-        flat = detail::flatFaces(scaled, adj, p);
+        flat = detail::flatFaces(faceNormalsOnce(), adj, p);
         std::vector<uint8_t> is_flat(nf, 0);
         for (uint32_t f : flat) is_flat[f] = 1;
         for (size_t i = 0; i < sorted.size(); ++i)
@@ -667,7 +670,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Spl
     std::vector<uint8_t> sparse_curved(nf, 0);
     for (size_t i = r.threshold_index; i < r.order.size(); ++i) sparse_curved[r.order[i]] = 1;
     for (uint32_t f : flat) sparse_curved[f] = 0;
-    r.doubly_curved = detail::doublyCurvedFaces(scaled, adj, p, sparse_curved);
+    r.doubly_curved = detail::doublyCurvedFaces(faceNormalsOnce(), adj, p, sparse_curved);
     for (uint32_t f : r.doubly_curved) r.dense[f] = 1;
   }
   r.dense_count = static_cast<size_t>(std::count(r.dense.begin(), r.dense.end(), uint8_t{1}));

@@ -49,11 +49,14 @@ size_t robustDividingIndex(const std::vector<double>& sorted_log_m, const std::v
 size_t otsuDividingIndex(const std::vector<double>& sorted_log_m, const std::vector<double>& weights);
 
 // Faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
-std::vector<uint32_t> flatFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p);
+// normals: the unit face normals of the mesh adj belongs to (faceNormals;
+// zero for a degenerate face).
+std::vector<uint32_t> flatFaces(const std::vector<Vec3>& normals, const Adjacency& adj, const SplitParams& p);
 
 // Faces among `candidate` (one flag per face) whose neighbourhood among the
 // candidates is doubly curved (SplitParams::doubly_curved_ratio), ascending.
-std::vector<uint32_t> doublyCurvedFaces(const Mesh& scaled, const Adjacency& adj, const SplitParams& p,
+// normals as for flatFaces.
+std::vector<uint32_t> doublyCurvedFaces(const std::vector<Vec3>& normals, const Adjacency& adj, const SplitParams& p,
                                         const std::vector<uint8_t>& candidate);
 
 // The doubly-curved criterion on the unit normals n of `faces` (at least 4;

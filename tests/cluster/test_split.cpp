@@ -333,7 +333,7 @@ Mesh gridSurface(uint32_t nu, uint32_t nv, F&& point) {
 size_t doublyCurvedCount(const Mesh& m, const SplitParams& p = {}) {
   const Mesh s = normalized(m);
   const Adjacency adj = buildAdjacency(s);
-  return detail::doublyCurvedFaces(s, adj, p, std::vector<uint8_t>(s.numFaces(), 1)).size();
+  return detail::doublyCurvedFaces(faceNormals(s), adj, p, std::vector<uint8_t>(s.numFaces(), 1)).size();
 }
 
 // The faces of gridSurface(nu, nv) off the grid's border, whose rings are
@@ -343,7 +343,7 @@ size_t doublyCurvedInterior(const Mesh& m, uint32_t nu, uint32_t nv, const Split
   const Mesh s = normalized(m);
   const Adjacency adj = buildAdjacency(s);
   size_t n = 0;
-  for (uint32_t f : detail::doublyCurvedFaces(s, adj, p, std::vector<uint8_t>(s.numFaces(), 1))) {
+  for (uint32_t f : detail::doublyCurvedFaces(faceNormals(s), adj, p, std::vector<uint8_t>(s.numFaces(), 1))) {
     const uint32_t i = (f / 2) % nu, j = (f / 2) / nu;
     n += i > 0 && i + 1 < nu && j > 0 && j + 1 < nv;
   }
@@ -432,9 +432,10 @@ TEST(DoublyCurved, PlaneFacetsRingedByFilletsStayDevelopable) {
   const Mesh s = normalized(welded);
   const Adjacency adj = buildAdjacency(s);
   const std::vector<uint8_t> all(s.numFaces(), 1);
+  const std::vector<Vec3> normals = faceNormals(s);
   auto planeHits = [&](const SplitParams& p) {
     size_t k = 0;
-    for (uint32_t f : detail::doublyCurvedFaces(s, adj, p, all)) k += f < plane_faces;
+    for (uint32_t f : detail::doublyCurvedFaces(normals, adj, p, all)) k += f < plane_faces;
     return k;
   };
   SplitParams no_exemption;
@@ -444,7 +445,7 @@ TEST(DoublyCurved, PlaneFacetsRingedByFilletsStayDevelopable) {
   // Fillet faces in the first half of each strip (far from the corner):
   // their rings hold one fillet and the plane, normals on one circle.
   size_t far_hits = 0;
-  for (uint32_t f : detail::doublyCurvedFaces(s, adj, SplitParams{}, all)) {
+  for (uint32_t f : detail::doublyCurvedFaces(normals, adj, SplitParams{}, all)) {
     if (f < plane_faces) continue;
     const size_t g = f - plane_faces, strip = 2 * size_t(n) * rows;
     if (g < strip) far_hits += (g / 2) % n < n / 2;           // along x: i is x
