@@ -10,6 +10,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/fit.h"
 
 namespace cadseg {
@@ -48,8 +49,6 @@ void checkParams(const PipelineParams& p) {
   positive(p.typing.fit_rel_tol, "typing.fit_rel_tol");
   positive(p.typing.max_dev_factor, "typing.max_dev_factor");
   positive(p.typing.merge_factor, "typing.merge_factor");
-  if (!(p.typing.absorb_area >= 0 && p.typing.absorb_area < 1))
-    throw Error("parameter typing.absorb_area must be in [0, 1)");
   if (!(p.typing.blend_failure_share >= 0 && p.typing.blend_failure_share <= 1))
     throw Error("parameter typing.blend_failure_share must be in [0, 1] (default 0.125)");
   if (p.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
@@ -69,6 +68,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
 
   Normalization nz;
   const Mesh s = normalized(mesh, &nz);
+  const FaceMetrics metrics = faceMetrics(s);  // per-face geometry of the scaled mesh, for every stage
   const Adjacency adj = buildAdjacency(s);
 
   // §3: sparse / dense.
@@ -119,8 +119,15 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
     if (sparse.region_of_face[f] >= 0) rof[f] = sparse.region_of_face[f];
     else if (dense.region_of_face[f] >= 0) rof[f] = ns + dense.region_of_face[f];
   }
+  // Typing re-segments freeform regions with §4 (every face sparse) through
+  // this callback: only this file calls the stages.
+  const Resegment resegment = [&](const Mesh& sub, const Adjacency& sub_adj) {
+    return segmentSparse(sub, sub_adj, std::vector<uint8_t>(sub.numFaces(), 0), params.sparse).region_of_face;
+  };
   // Typing runs its independent per-region fits on TBB.
-  arena.execute([&] { typeAndMergeRegions(s, adj, rof, regions, params.typing, params.sparse); });
+  arena.execute([&] {
+    typeAndMergeRegions(s, adj, metrics, rof, regions, params.typing, resegment, &out.stats.typing_passes);
+  });
   out.stats.T_typing = seconds(t0);
 
   // Back to input units: fits, RMS, areas; region adjacency.

@@ -111,6 +111,7 @@ int runSegment() {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   j["timings"] = {{"read", t_read}, {"T_c", st.T_c}, {"T_s", st.T_s}, {"T_u", st.T_u},
                   {"T_m", st.T_m}, {"typing", st.T_typing}, {"total", total}, {"threads", g.threads}};
+  for (const TypingPassTime& t : st.typing_passes) j["timings"]["typing_passes"][t.name] = t.seconds;
 
   writeFileAtomic(g.prefix + ".pred.txt", pred);
   writeFileAtomic(g.prefix + ".json", j.dump(2) + "\n");

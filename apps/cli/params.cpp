@@ -105,20 +105,21 @@ void visitParams(P& p, V&& v) {
   v("typing", "max_dev_factor", "--fit-max-dev", p.typing.max_dev_factor, "typing: largest deviation allowed, times the tolerance");
   v("typing", "plane_normal_deg", "--plane-normal-deg", p.typing.plane_normal_deg, "typing: a plane's face normals within this many degrees");
   v("typing", "merge_factor", "--merge-factor", p.typing.merge_factor, "typing: same-surface merge tolerance, times the fit tolerance");
-  v("typing", "absorb_area", "--absorb-area", p.typing.absorb_area, "typing: freeform fragments below this share of the area are absorbed (0 = off)");
   v("typing", "merge", "--typing-merge", p.typing.merge, "typing: merge adjacent regions on the same surface");
-  v("typing", "merge_refit", "--merge-refit", p.typing.merge_refit,
-    "typing: merge adjacent curved regions when one primitive fits their union");
-  v("typing", "merge_refit_max_faces", "--merge-refit-max-faces", p.typing.merge_refit_max_faces,
-    "typing: largest union tried by --merge-refit");
-  v("typing", "merge_refit_blends_only", nullptr, p.typing.merge_refit_blends_only,
-    "typing: union refits only accept a torus or a sphere");
+  v("typing", "merge_rounds", nullptr, p.typing.merge_rounds,
+    "typing: same-surface merging rounds at most (each over the recomputed boundaries)");
   v("typing", "merge_coaxial_rows", "--merge-coaxial-rows", p.typing.merge_coaxial_rows,
     "typing: chains of at least three smooth coaxial cone rows that one torus fits exactly become that torus");
   v("typing", "row_turn_deg", "--row-turn-deg", p.typing.row_turn_deg,
     "typing: coaxial rows merge only across a boundary turning at most this (degrees)");
   v("typing", "row_max_chain", nullptr, p.typing.row_max_chain,
     "typing: the torus-row chain walk stops when each side of the merging pair holds this many pieces");
+  v("typing", "row_max_faces", nullptr, p.typing.row_max_faces,
+    "typing: a torus-row chain run of more faces than this is not tried");
+  v("typing", "coaxial_deg", nullptr, p.typing.coaxial_deg,
+    "typing: rows are coaxial when their axes are within this angle (degrees)");
+  v("typing", "coaxial_dist", nullptr, p.typing.coaxial_dist,
+    "typing: ...and their axis lines within this distance (scaled frame)");
   v("typing", "row_fit_rel_tol", nullptr, p.typing.row_fit_rel_tol,
     "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
   v("typing", "exact_abs_tol", nullptr, p.typing.exact_abs_tol,
@@ -147,8 +148,6 @@ void visitParams(P& p, V&& v) {
     "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   v("typing", "facet_max_faces", nullptr, p.typing.facet_max_faces,
     "typing: a plane region of at most this many faces counts as a facet");
-  v("typing", "facet_curved_max_faces", nullptr, p.typing.facet_curved_max_faces,
-    "typing: a cylinder or cone region of at most this many faces counts as a facet too (0 = none)");
   v("typing", "facet_turn_deg", nullptr, p.typing.facet_turn_deg,
     "typing: facets chain across boundaries turning less than this (degrees; the paper's alpha_angle)");
   v("typing", "max_facet_span_deg", "--max-facet-span", p.typing.max_facet_span_deg,
@@ -157,6 +156,10 @@ void visitParams(P& p, V&& v) {
     "typing: a curved fit needs the face normals within this mean angle of its normals (degrees)");
   v("typing", "plane_sharp_deg", "--plane-sharp-deg", p.typing.plane_sharp_deg,
     "typing: ...or a plane piece with half its boundary sharper than this (degrees)");
+  v("typing", "plane_sharp_share", nullptr, p.typing.plane_sharp_share,
+    "typing: ...that share of its boundary in the region at least (0..1)");
+  v("typing", "coincident_rad", nullptr, p.typing.coincident_rad,
+    "typing: faces about a non-manifold edge within this angle are coincident (radians; float noise)");
   v("typing", "split_min_faces", "--split-min-faces", p.typing.split_min_faces,
     "typing: freeform regions with at least this many faces are re-segmented by §4 (0 = off)");
   v("typing", "plane_area_ratio", "--plane-area-ratio", p.typing.plane_area_ratio,

@@ -40,6 +40,7 @@ struct PipelineStats {
   size_t r_d = 0;     // dense regions isolated by the sparse regions (connected dense groups)
   size_t n_f = 0;     // dense faces segmented by mean shift
   double T_c = 0, T_s = 0, T_u = 0, T_m = 0, T_typing = 0;  // seconds
+  std::vector<TypingPassTime> typing_passes;                 // T_typing per pass, in pass order
 };
 
 struct Segmentation {

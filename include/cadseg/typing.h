@@ -1,19 +1,20 @@
 // Region typing and clean-up beyond the paper (src/typing): each region is
 // fitted as plane, cylinder, cone, sphere or torus when the fit is good,
-// otherwise freeform; adjacent regions on the same surface are merged; only
-// fragments that fit nothing may be absorbed by a neighbour.
+// otherwise freeform; adjacent regions on the same surface are merged.
 //
 // All lengths are in the scaled frame of §3 (bounding box's longest edge 1).
 // CAD tessellations put their vertices on the exact surface, so a true
 // primitive fits to float32 noise and the tolerances can be tight.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 #include "cadseg/segmentation.h"
-#include "cadseg/sparse.h"
 
 namespace cadseg {
 
@@ -36,20 +37,13 @@ struct TypingParams {
   // merge_factor x tolerance of the larger's primitive (the smaller may be
   // freeform: a fragment of the larger's surface).
   double merge_factor = 2.0;
-  // Freeform regions below this share of the total area that fit nothing are
-  // absorbed by the neighbour they share the longest boundary with (0 = off).
-  double absorb_area = 0.0;
   bool merge = true;  // false: type only, no merging
-  // Adjacent curved (or freeform) regions also merge when one curved
-  // primitive fits their union; unions above merge_refit_max_faces are not
-  // tried (cost).
-  bool merge_refit = false;  // measured: lowers seg_miou on real (0.872 -> 0.835) and synth
-  uint32_t merge_refit_max_faces = 20000;
-  // ...only when the union is a torus or a sphere (blends that §4 sees as
-  // rows of cones and cylinders).
-  bool merge_refit_blends_only = true;
+  // Same-surface merging repeats over the recomputed region boundaries until
+  // a round merges nothing, at most this many rounds (cost bound; 0 = no
+  // same-surface merging, facet chains still run).
+  uint32_t merge_rounds = 4;
   // Chains of smooth coaxial cone neighbours (at least three rows) are tried
-  // as one torus or sphere even with merge_refit off: §4 sees a torus's grid
+  // as one torus or sphere: §4 sees a torus's grid
   // rows as cones (two coaxial circles always lie on a cone, three on a
   // torus). Measured (seg_miou, default parameters otherwise): real 0.9062 ->
   // 0.9068, synth 0.9205 -> 0.9224, genuine unchanged; the §5 fixture's boss
@@ -64,6 +58,14 @@ struct TypingParams {
   // torus's rows are seldom more; each run of the chain is tried longest
   // first). 1: the pair alone, so no chain forms.
   uint32_t row_max_chain = 12;
+  // A chain run of more faces than this is not tried (cost; the union is
+  // refitted as a torus or sphere).
+  uint32_t row_max_faces = 20000;
+  // Cones and tori are coaxial (one chain) when their axes are within
+  // coaxial_deg degrees and the second's axis point lies within coaxial_dist
+  // (scaled frame) of the first's axis line. Range: > 0.
+  double coaxial_deg = 1.0;
+  double coaxial_dist = 1e-3;
   // ...and only when the torus (or sphere) fits the chain's vertices to an
   // RMS of at most max(exact_abs_tol, this times the chain's size): exact up
   // to float noise. The same "exact" tolerance serves blend growing and the
@@ -110,10 +112,6 @@ struct TypingParams {
   // quads of a coarsely tessellated smooth surface (0 disables).
   uint32_t facet_chain_min = 3;
   uint32_t facet_max_faces = 2;
-  // Cylinder and cone regions of at most this many faces chain too (0 =
-  // none). Measured worse (real seg_miou 0.913 -> 0.911 at 6, 0.889 at 12):
-  // small true fillets chain with their neighbours.
-  uint32_t facet_curved_max_faces = 0;
   double facet_turn_deg = 20.0;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
@@ -133,22 +131,42 @@ struct TypingParams {
   // ...or when at least half its boundary within the region is sharper than
   // this dihedral angle (degrees; the paper's α_angle).
   double plane_sharp_deg = 20.0;
+  // ...that share of its boundary length (0..1; "at least half").
+  double plane_sharp_share = 0.5;
+  // Faces around a non-manifold edge whose angles about it differ by at most
+  // this (radians) are coincident (touching bodies of an assembly). Float
+  // noise of atan2, not a tuning knob.
+  double coincident_rad = 1e-9;
+};
+
+// Re-segments one freeform region on its own with paper §4 (every face
+// sparse). src/pipeline.cpp hands it in, so typing calls no stage itself.
+// sub: the region's faces as a mesh of their own (sub face i = the region's
+// i-th face in ascending id), sub_adj its adjacency. Returns per sub face a
+// piece id (-1 = in no piece; ids need not be dense).
+using Resegment = std::function<std::vector<int32_t>(const Mesh& sub, const Adjacency& sub_adj)>;
+
+// Wall time (seconds) of one typing pass, in the order the passes ran.
+struct TypingPassTime {
+  std::string name;
+  double seconds = 0;
 };
 
 // Refits and types every region (scaled frame), merges same-surface
-// neighbours, absorbs small freeform fragments, renumbers regions by first
-// face. region_of_face (per face, -1 = none) and regions are replaced.
-// Regions passed in may carry a type hint (their `type` and `fit`).
-// Regions never continue across a non-manifold edge (touching bodies of an
-// assembly are separate surfaces). sparse: the parameters for re-segmenting
-// freeform regions.
-void typeAndMergeRegions(const Mesh& scaled, const Adjacency& adj, std::vector<int32_t>& region_of_face,
-                         std::vector<Region>& regions, const TypingParams& params = {},
-                         const SparseParams& sparse = {});
+// neighbours, renumbers regions by first face. region_of_face (per face,
+// -1 = none) and regions are replaced. Regions passed in may carry a type
+// hint (their `type` and `fit`). Regions never continue across a
+// non-manifold edge (touching bodies of an assembly are separate surfaces).
+// metrics: faceMetrics(scaled). resegment: §4 for freeform regions (empty:
+// none). pass_times (may be null): receives each pass's wall time.
+void typeAndMergeRegions(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& metrics,
+                         std::vector<int32_t>& region_of_face, std::vector<Region>& regions,
+                         const TypingParams& params = {}, const Resegment& resegment = {},
+                         std::vector<TypingPassTime>* pass_times = nullptr);
 
 // Types one set of faces: the simplest primitive that fits, or freeform.
-// hint: a primitive to try first (type Freeform = none).
-Region typeFaces(const Mesh& scaled, const std::vector<uint32_t>& faces, const TypingParams& params,
-                 const Primitive& hint = {});
+// hint: a primitive to try first (type Freeform = none). metrics: faceMetrics(scaled).
+Region typeFaces(const Mesh& scaled, const FaceMetrics& metrics, const std::vector<uint32_t>& faces,
+                 const TypingParams& params, const Primitive& hint = {});
 
 }  // namespace cadseg

@@ -22,6 +22,8 @@ struct UnionFind {
     if (a == b) return;
     if (a < b) p[b] = a; else p[a] = b;
   }
+  // Root child joins root, which stays the root (the caller picks it).
+  void link(uint32_t child, uint32_t root) { p[child] = root; }
 };
 
 }  // namespace cadseg

@@ -8,6 +8,7 @@
 #include "cadseg/synth.h"
 #include "cadseg/typing.h"
 #include "test_util.h"
+#include "typing/typing_util.h"
 
 using namespace cadseg;
 
@@ -19,7 +20,7 @@ std::vector<Region> typeAll(const Mesh& mesh, std::vector<int32_t>* rof_out = nu
   const Adjacency adj = buildAdjacency(s);
   std::vector<int32_t> rof(s.numFaces(), 0);
   std::vector<Region> regions(1);
-  typeAndMergeRegions(s, adj, rof, regions);
+  test::runTyping(s, adj, rof, regions);
   if (rof_out) *rof_out = rof;
   return regions;
 }
@@ -118,7 +119,7 @@ TEST(Typing, BlendGrowingCarvesSpheresFromAFilletNetwork) {
     TypingParams p;
     p.split_min_faces = 0;  // no §4 re-segmentation
     p.blend_min_region_faces = blend_min_region_faces;
-    typeAndMergeRegions(s, adj, rof, regions, p);
+    test::runTyping(s, adj, rof, regions, p);
     // Per GT segment in the region: does one region hold exactly its faces
     // with its type?
     size_t exact = 0;
@@ -166,7 +167,7 @@ TEST(Typing, TinyStraddlingRegionDissolves) {
     std::vector<Region> regions(fx.numSegments() + 1);
     TypingParams p;
     p.tiny_region_faces = tiny;
-    typeAndMergeRegions(s, adj, rof, regions, p);
+    test::runTyping(s, adj, rof, regions, p);
     return std::pair{regions, rof};
   };
   const auto [rs, rof] = run(TypingParams{}.tiny_region_faces);

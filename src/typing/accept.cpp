@@ -1,0 +1,84 @@
+// Acceptance tests of the typing passes (beyond the paper): fit
+// tolerances, facet normals, facet spans, coaxiality.
+#include "typing/accept.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cadseg::typing {
+
+bool accepts(const FitResult& f, double tol, const TypingParams& p) {
+  return std::isfinite(f.rms) && f.rms <= tol && f.max_dev <= p.max_dev_factor * tol;
+}
+
+bool planeNormalsAgree(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Vec3& n, double max_deg) {
+  const double c = std::cos(max_deg * M_PI / 180.0);
+  for (uint32_t f : faces) {
+    const Vec3& fn = fm.normal[f];
+    if (norm2(fn) == 0) continue;  // zero-area faces have no normal
+    if (std::fabs(dot(fn, n)) < c) return false;
+  }
+  return true;
+}
+
+void perpendicularBasis(const Vec3& axis, Vec3& e1, Vec3& e2) {
+  const Vec3 t = std::fabs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  e1 = normalized(cross(axis, t));
+  e2 = cross(axis, e1);
+}
+
+double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr) {
+  if (pr.type != SurfaceType::Cylinder && pr.type != SurfaceType::Cone) return 0;
+  Vec3 e1, e2;
+  perpendicularBasis(normalized(pr.axis), e1, e2);
+  double worst = 0;
+  for (uint32_t f : faces) {
+    double th[3];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 v = m.corner(f, c) - pr.point;
+      th[c] = std::atan2(dot(v, e2), dot(v, e1));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        double d = std::fabs(th[i] - th[j]);
+        if (d > M_PI) d = 2 * M_PI - d;
+        worst = std::max(worst, d);
+      }
+  }
+  return worst * 180.0 / M_PI;
+}
+
+// Vertices alone can lie on a wrong surface (both rims of a closed cylinder
+// lie on one sphere); facets of the right surface deviate only by their
+// chord angle.
+double meanNormalDeviation(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Primitive& pr) {
+  double wsum = 0, asum = 0;
+  for (uint32_t f : faces) {
+    const double a = fm.area[f];
+    if (a <= 0) continue;
+    const double c = std::min(1.0, std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid[f]))));
+    wsum += a * std::acos(c);
+    asum += a;
+  }
+  return asum > 0 ? wsum / asum * 180.0 / M_PI : 0.0;
+}
+
+double faceNormalDeg(const FaceMetrics& fm, uint32_t f, const Primitive& pr) {
+  const double c = std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid[f])));
+  return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+}
+
+bool rowLike(const Primitive& q) { return q.type == SurfaceType::Cone || q.type == SurfaceType::Torus; }
+
+bool coaxial(const Primitive& a, const Primitive& b, const TypingParams& p) {
+  auto axial = [](const Primitive& q) {
+    return q.type == SurfaceType::Cylinder || q.type == SurfaceType::Cone || q.type == SurfaceType::Torus;
+  };
+  if (!axial(a) || !axial(b)) return false;
+  const Vec3 da = normalized(a.axis), db = normalized(b.axis);
+  if (std::fabs(dot(da, db)) < std::cos(p.coaxial_deg * M_PI / 180.0)) return false;
+  const Vec3 v = b.point - a.point;
+  return norm(v - da * dot(v, da)) < p.coaxial_dist;
+}
+
+}  // namespace cadseg::typing

@@ -1,0 +1,132 @@
+// Bodies (beyond the paper): a body is a connected component through
+// two-sided edges (a solid's shell); touching bodies of an assembly meet at
+// non-manifold edges, and a region never spans two of them.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "typing/accept.h"
+#include "typing/passes.h"
+
+namespace cadseg::typing {
+
+namespace {
+
+// At non-manifold edge e, each face continues into the face met first when
+// turning about the edge into the solid behind it (radial order); mutual
+// choices connect, as a two-sided edge does. Adds those links to extra.
+void linkAroundEdge(const Context& cx, uint32_t e, std::vector<std::vector<uint32_t>>& extra) {
+  const Mesh& m = cx.m;
+  const Adjacency& adj = cx.adj;
+  const double eps = cx.p.coincident_rad;
+  const uint32_t k = adj.valence(e), b = adj.edge_offsets[e];
+  const uint32_t h0 = adj.edge_he[b];
+  const Tri& t0 = m.triangles[h0 / 3];
+  uint32_t lo = t0[h0 % 3], hi = t0[(h0 % 3 + 1) % 3];
+  if (lo > hi) std::swap(lo, hi);
+  const Vec3 d = normalized(m.positions[hi] - m.positions[lo]);
+  Vec3 e1, e2;
+  perpendicularBasis(d, e1, e2);
+  std::vector<std::pair<double, uint32_t>> around;  // (angle, face)
+  std::vector<int> towards(k, 0);                    // +1: inside lies at larger angles
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t h = adj.edge_he[b + i], f = h / 3;
+    const Vec3 w = m.corner(f, int((h % 3 + 2) % 3)) - m.positions[lo];
+    const double th = std::atan2(dot(w, e2), dot(w, e1));
+    around.emplace_back(th, i);
+    const Vec3 tang = cross(d, w);
+    towards[i] = dot(tang, cx.fm.normal[f]) < 0 ? +1 : -1;
+  }
+  // Coincident faces (touching bodies) share an angle: order them so that
+  // each face's inside side faces away from its twin's (angle + ε·towards).
+  for (auto& [th, i] : around)
+    if (th < -M_PI + eps) th += 2 * M_PI;
+  std::sort(around.begin(), around.end(), [&](const auto& x, const auto& y) {
+    if (std::fabs(x.first - y.first) > eps) return x.first < y.first;
+    if (towards[x.second] != towards[y.second]) return towards[x.second] < towards[y.second];
+    return x.second < y.second;
+  });
+  // Stacks: runs of faces at one angle facing the same way (identical
+  // copies of a face, as duplicated bodies give). A face continues into the
+  // face of the same rank in the neighbouring stack, so copy k stays with
+  // copy k.
+  std::vector<uint32_t> stack_of(k), rank(k), first;
+  for (uint32_t r = 0; r < k; ++r) {
+    const bool same = r > 0 && std::fabs(around[r].first - around[r - 1].first) <= eps &&
+                      towards[around[r].second] == towards[around[r - 1].second];
+    if (!same) first.push_back(r);
+    stack_of[around[r].second] = uint32_t(first.size() - 1);
+    rank[around[r].second] = r - first.back();
+  }
+  const uint32_t ns = uint32_t(first.size());
+  auto stackSize = [&](uint32_t st) { return (st + 1 < ns ? first[st + 1] : k) - first[st]; };
+  auto choice = [&](uint32_t i) {
+    const uint32_t st = (stack_of[i] + (towards[i] > 0 ? 1 : ns - 1)) % ns;
+    const uint32_t rk = std::min(rank[i], stackSize(st) - 1);
+    return around[first[st] + rk].second;
+  };
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t j = choice(i);
+    if (j != i && choice(j) == i && i < j) {
+      const uint32_t fi = adj.edge_he[b + i] / 3, fj = adj.edge_he[b + j] / 3;
+      extra[fi].push_back(fj);
+      extra[fj].push_back(fi);
+    }
+  }
+}
+
+// Per face: its body id (numbered by first face).
+std::vector<int32_t> bodyOfFaces(const Context& cx) {
+  const size_t nf = cx.m.numFaces();
+  std::vector<std::vector<uint32_t>> extra(nf);
+  for (uint32_t e = 0; e < cx.adj.numEdges(); ++e)
+    if (cx.adj.valence(e) >= 3) linkAroundEdge(cx, e, extra);
+  std::vector<int32_t> body(nf, -1);
+  std::vector<uint32_t> stack;
+  int32_t nb = 0;
+  for (uint32_t s = 0; s < nf; ++s) {
+    if (body[s] >= 0) continue;
+    body[s] = nb;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const uint32_t f = stack.back();
+      stack.pop_back();
+      for (uint32_t c = 0; c < 3; ++c) {
+        const uint32_t o = cx.adj.pair[3 * f + c];
+        if (o != kNone && body[o / 3] < 0) {
+          body[o / 3] = nb;
+          stack.push_back(o / 3);
+        }
+      }
+      for (uint32_t g : extra[f])
+        if (body[g] < 0) {
+          body[g] = nb;
+          stack.push_back(g);
+        }
+    }
+    ++nb;
+  }
+  return body;
+}
+
+}  // namespace
+
+void splitBodies(const Context& cx, State& st) {
+  const size_t nf = cx.m.numFaces();
+  st.body = bodyOfFaces(cx);
+  // Relabel by connected (region, body) pieces; origin[new id] = old id.
+  std::map<std::pair<int32_t, int32_t>, int32_t> keys;
+  std::vector<int32_t> key(nf, -1), label;
+  for (uint32_t f = 0; f < nf; ++f)
+    if (st.rof[f] >= 0) key[f] = keys.try_emplace({st.rof[f], st.body[f]}, int32_t(keys.size())).first->second;
+  const uint32_t n = labelComponents(cx.m, cx.adj, key, label);
+  st.origin.assign(n, -1);
+  for (uint32_t f = 0; f < nf; ++f)
+    if (label[f] >= 0) st.origin[label[f]] = st.rof[f];
+  st.rof = std::move(label);
+  st.faces.assign(n, {});
+  for (uint32_t f = 0; f < nf; ++f)
+    if (st.rof[f] >= 0) st.faces[st.rof[f]].push_back(f);
+}
+
+}  // namespace cadseg::typing

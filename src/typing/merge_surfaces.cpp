@@ -1,0 +1,77 @@
+// Same-surface merging (beyond the paper) over the region adjacency graph:
+// pairs in order of decreasing shared boundary length; the smaller side's
+// vertices are tested against the larger side's primitive; smooth coaxial
+// rows go to the torus-row chains (row_chains.cpp).
+#include "typing/accept.h"
+#include "typing/passes.h"
+#include "typing/sample.h"
+
+namespace cadseg::typing {
+
+namespace {
+
+bool curved(const Primitive& q) { return q.type != SurfaceType::Plane && q.type != SurfaceType::Freeform; }
+
+// The smaller side lies on the larger side's surface (any type: a blend's
+// planar grid quad or a freeform fragment of it).
+bool onLargerSurface(const Context& cx, RegionGraph& g, int32_t big, int32_t small) {
+  const TypingParams& p = cx.p;
+  const Primitive& pb = g.prim[big];
+  const Primitive& ps = g.prim[small];
+  if (pb.type == SurfaceType::Freeform || !(ps.type == pb.type || ps.type == SurfaceType::Freeform || curved(pb)))
+    return false;
+  const Sample s = sampleFaces(cx.m, cx.fm, g.faces[small]);
+  const double tol = p.merge_factor * tolerance(p, g.size(big));
+  const FitResult e = evaluateFit(pb, s.pts);
+  // A smaller side on its own surface of another type, to CAD precision,
+  // that the larger's surface only approximates stays apart (a thin annulus
+  // beside the torus fillet it is tangent to). A tiny region (a grid quad
+  // is planar on any surface) is not tested.
+  const double exact = exactTolerance(p, s.size);
+  const bool own_exact = ps.type != SurfaceType::Freeform && ps.type != pb.type &&
+                         g.faces[small].size() > p.tiny_region_faces && evaluateFit(ps, s.pts).max_dev <= exact;
+  return e.max_dev <= tol && !(own_exact && e.max_dev > exact) &&
+         !(pb.type == SurfaceType::Plane && !planeNormalsAgree(cx.fm, g.faces[small], pb.axis, p.plane_normal_deg)) &&
+         maxFacetSpan(cx.m, g.faces[small], pb) <= p.max_facet_span_deg;
+}
+
+// One round over the current boundaries; returns whether anything merged.
+bool mergeRound(const Context& cx, State& st) {
+  const TypingParams& p = cx.p;
+  RegionGraph& g = *st.graph;
+  const std::vector<Boundary> pairs = g.boundaries(cx.adj, cx.fm, st.rof, st.body);
+  RowNeighbours row_nbr;
+  if (p.merge_coaxial_rows) row_nbr = rowNeighbours(cx, g, pairs);
+  bool changed = false;
+  for (const Boundary& bd : pairs) {
+    const int32_t a = g.find(bd.a), c = g.find(bd.c);
+    if (a == c) continue;
+    const int32_t big = g.area[a] >= g.area[c] ? a : c, small = big == a ? c : a;
+    if (onLargerSurface(cx, g, big, small)) {
+      g.unite(small, big);
+      changed = true;
+      continue;
+    }
+    // Rows of a torus found as cones: their shared boundary must turn less
+    // than an exporter's facets do (a torus's rows are one chord angle
+    // apart); a countersink's cone and its hole's cylinder, which three
+    // coaxial circles also fit as a torus, meet at a crease.
+    const Primitive& pb = g.prim[big];
+    const Primitive& ps = g.prim[small];
+    if (p.merge_coaxial_rows && rowLike(pb) && rowLike(ps) && coaxial(pb, ps, p) &&
+        bd.turn * 180.0 / M_PI <= p.row_turn_deg)
+      if (mergeRowChain(cx, g, big, small, row_nbr)) changed = true;
+  }
+  return changed;
+}
+
+}  // namespace
+
+void buildGraph(const Context& cx, State& st) { st.graph.emplace(cx.m, st.faces, st.typed); }
+
+void mergeSurfaces(const Context& cx, State& st) {
+  bool changed = true;
+  for (uint32_t round = 0; changed && round < cx.p.merge_rounds; ++round) changed = mergeRound(cx, st);
+}
+
+}  // namespace cadseg::typing

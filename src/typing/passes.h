@@ -1,0 +1,82 @@
+// Private (src/typing): the typing passes that src/typing/typing.cpp runs in
+// order, and the state they hand on. One file per pass (named below).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
+#include "cadseg/mesh.h"
+#include "cadseg/typing.h"
+#include "typing/region_graph.h"
+
+namespace cadseg::typing {
+
+// What every pass reads.
+struct Context {
+  const Mesh& m;  // scaled frame
+  const Adjacency& adj;
+  const FaceMetrics& fm;  // faceMetrics(m)
+  const TypingParams& p;
+  Region type(const std::vector<uint32_t>& faces, const Primitive& hint = {}) const {
+    return typeFaces(m, fm, faces, p, hint);
+  }
+};
+
+// What the passes hand on. Regions are ids 0..size()-1; faces[r] ascending.
+struct State {
+  std::vector<int32_t>& rof;                 // per face: region id, -1 = none
+  const std::vector<Region>& input;          // the regions passed in (type hints)
+  std::vector<int32_t> body;                 // per face: its body (bodies.cpp)
+  std::vector<int32_t> origin;               // per region: the input region it came from
+  std::vector<std::vector<uint32_t>> faces;  // per region
+  std::vector<Region> typed;                 // per region
+  std::optional<RegionGraph> graph;          // from the merging on
+  std::vector<Region> result;                // refit.cpp: the final regions
+
+  int32_t size() const { return int32_t(faces.size()); }
+  // Region r gives way to its pieces: the first keeps id r, the others get
+  // new ids in order.
+  void replaceByPieces(int32_t r, std::vector<std::vector<uint32_t>>& pieces, std::vector<Region>& tp);
+};
+
+// bodies.cpp: relabels regions by their connected pieces within one body
+// (regions never span two touching bodies); sets body, origin, faces.
+void splitBodies(const Context& cx, State& st);
+// type_region.cpp: types every region (typeFaces, with its input's hint).
+void typeRegions(const Context& cx, State& st);
+// resegment.cpp: freeform regions are re-segmented by §4 (resegment).
+void resegmentFreeform(const Context& cx, State& st, const Resegment& resegment);
+// blends.cpp: spheres and tori grown in the regions still freeform.
+void growBlends(const Context& cx, State& st);
+// tiny.cpp: tiny regions dissolve face by face into neighbours.
+void dissolveTiny(const Context& cx, State& st);
+// merge_surfaces.cpp: builds st.graph (always) and, with merge on, merges
+// same-surface neighbours (row_chains.cpp: torus rows).
+void buildGraph(const Context& cx, State& st);
+void mergeSurfaces(const Context& cx, State& st);
+// facet_chains.cpp: chains of tiny smooth-joined planes become one region.
+void chainFacets(const Context& cx, State& st);
+// refit.cpp: merged roots refitted, regions numbered by first face.
+void refitAndRenumber(const Context& cx, State& st);
+
+// Pieces of one region for the passes above (global face ids, ascending).
+using Pieces = std::vector<std::vector<uint32_t>>;
+// blends.cpp: the grown spheres and tori of one freeform region, then the
+// connected leftovers; empty when nothing grew.
+Pieces blendPieces(const Context& cx, const std::vector<uint32_t>& faces);
+// resegment.cpp: §4's pieces of one region (resegment on its sub-mesh), then
+// its connected leftovers, by first face.
+Pieces resegmentPieces(const Mesh& m, const std::vector<uint32_t>& faces, const Resegment& resegment);
+// row_chains.cpp: tries the chain of coaxial rows through big and small as
+// one torus or sphere (see there); returns whether one merged.
+struct RowNeighbours {
+  std::map<int32_t, std::vector<int32_t>> of;  // root -> its smooth coaxial row neighbours
+};
+// row_chains.cpp: the smooth coaxial row pairs among the boundaries.
+RowNeighbours rowNeighbours(const Context& cx, const RegionGraph& g, const std::vector<Boundary>& pairs);
+bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr);
+
+}  // namespace cadseg::typing

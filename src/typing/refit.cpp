@@ -1,0 +1,62 @@
+// Final refit and renumbering (beyond the paper): merged roots are refitted
+// as one region, regions numbered by first face.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "typing/passes.h"
+#include "typing/sample.h"
+
+namespace cadseg::typing {
+
+void refitAndRenumber(const Context& cx, State& st) {
+  RegionGraph& g = *st.graph;
+  const size_t nf = cx.m.numFaces();
+  const int32_t n = st.size();
+  std::vector<int32_t> newid(n, -1);
+  std::vector<Region> out;
+  std::vector<int32_t> rof2(nf, -1);
+  for (uint32_t f = 0; f < nf; ++f) {
+    if (st.rof[f] < 0) continue;
+    const int32_t root = g.find(st.rof[f]);
+    if (newid[root] < 0) {
+      newid[root] = int32_t(out.size());
+      out.emplace_back();
+    }
+    rof2[f] = newid[root];
+    out[newid[root]].faces.push_back(f);
+  }
+  std::vector<int32_t> members(n, 0);
+  for (int32_t r = 0; r < n; ++r)
+    if (!st.faces[r].empty()) ++members[g.find(r)];
+  std::vector<int32_t> roots;
+  for (int32_t r = 0; r < n; ++r)
+    if (!st.faces[r].empty() && g.find(r) == r) roots.push_back(r);
+  // Roots are refitted independently (in parallel; each writes its own region).
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, roots.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t i = range.begin(); i < range.end(); ++i) {
+      const int32_t r = roots[i];
+      const Primitive& pr = g.prim[r];
+      Region& o = out[newid[r]];
+      if (members[r] == 1) {
+        std::vector<uint32_t> fs = std::move(o.faces);
+        o = st.typed[r];
+        o.faces = std::move(fs);
+      } else {
+        std::vector<uint32_t> fs = o.faces;
+        o = cx.type(o.faces, pr);
+        // Absorbed fragments may spoil the union's fit: the surface is still
+        // the one the largest member defined.
+        if (o.type == SurfaceType::Freeform && pr.type != SurfaceType::Freeform) {
+          o.type = pr.type;
+          o.fit = pr;
+          o.rms = evaluateFit(pr, sampleFaces(cx.m, cx.fm, fs).pts).rms;
+        }
+      }
+      o.id = uint32_t(newid[r]);
+    }
+  });
+  st.rof = std::move(rof2);
+  st.result = std::move(out);
+}
+
+}  // namespace cadseg::typing
