@@ -181,3 +181,27 @@ TEST(Typing, TinyStraddlingRegionDissolves) {
     for (size_t g = f + 1; g < s.numFaces(); ++g) same &= (rof0[f] == rof0[g]) == (fx.segment[f] == fx.segment[g]);
   EXPECT_FALSE(same);  // without it the pair goes whole to one side
 }
+
+// Per-pass wall times come back in pass order, one per pass that ran.
+TEST(Typing, PassTimesListThePassesInOrder) {
+  const Mesh s = normalized(box().mesh);
+  const Adjacency adj = buildAdjacency(s);
+  std::vector<int32_t> rof(s.numFaces(), 0);
+  std::vector<Region> regions(1);
+  std::vector<TypingPassTime> times;
+  test::runTyping(s, adj, rof, regions, {}, &times);
+  std::vector<std::string> names;
+  for (const auto& t : times) {
+    names.push_back(t.name);
+    EXPECT_GE(t.seconds, 0.0);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"bodies", "type", "resegment", "blends", "tiny", "graph",
+                                             "merge_surfaces", "facet_chains", "refit"}));
+  TypingParams p;
+  p.merge = false;
+  times.clear();
+  rof.assign(s.numFaces(), 0);
+  regions.assign(1, Region{});
+  test::runTyping(s, adj, rof, regions, p, &times);
+  EXPECT_EQ(times.size(), 6u);  // no tiny, merge_surfaces, facet_chains
+}

@@ -24,3 +24,47 @@ inline void runTyping(const Mesh& s, const Adjacency& adj, std::vector<int32_t>&
 }
 
 }  // namespace cadseg::test
+
+#include <algorithm>
+#include <optional>
+
+#include "typing/passes.h"
+
+namespace cadseg::test {
+
+// One typing state on a scaled mesh for running passes one by one.
+// labels: per face the region passed in (-1 = none).
+struct PassRig {
+  Mesh s;
+  Adjacency adj;
+  FaceMetrics fm;
+  TypingParams p;
+  std::vector<int32_t> rof;
+  std::vector<Region> input;
+  std::optional<typing::State> st;
+
+  PassRig(const Mesh& scaled, std::vector<int32_t> labels, const TypingParams& params = {})
+      : s(scaled), adj(buildAdjacency(s)), fm(faceMetrics(s)), p(params), rof(std::move(labels)) {
+    int32_t n = 0;
+    for (int32_t r : rof) n = std::max(n, r + 1);
+    input.resize(size_t(n));
+    st.emplace(typing::State{rof, input, {}, {}, {}, {}, {}, {}});
+  }
+  PassRig(const PassRig&) = delete;
+  PassRig& operator=(const PassRig&) = delete;
+  typing::Context cx() const { return {s, adj, fm, p}; }
+  // The first two passes: bodies and per-region typing.
+  void typeAll() {
+    typing::splitBodies(cx(), *st);
+    typing::typeRegions(cx(), *st);
+  }
+  // After typeAll: the graph, one merging pass, the final refit; the result.
+  std::vector<Region> mergeWith(void (*pass)(const typing::Context&, typing::State&)) {
+    typing::buildGraph(cx(), *st);
+    pass(cx(), *st);
+    typing::refitAndRenumber(cx(), *st);
+    return st->result;
+  }
+};
+
+}  // namespace cadseg::test

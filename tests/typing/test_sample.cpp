@@ -1,0 +1,45 @@
+// Vertex samples and tolerances of typing (src/typing/sample.cpp) on a box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "cadseg/synth.h"
+#include "typing/sample.h"
+
+using namespace cadseg;
+using namespace cadseg::typing;
+
+TEST(TypingSample, BoxSampleHasItsEightCornersAreaAndDiagonal) {
+  const Mesh s = normalized(box(40, 30, 20).mesh);
+  const FaceMetrics fm = faceMetrics(s);
+  std::vector<uint32_t> all(s.numFaces());
+  std::iota(all.begin(), all.end(), 0u);
+  const Sample smp = sampleFaces(s, fm, all);
+  EXPECT_EQ(smp.pts.size(), 8u);
+  EXPECT_NEAR(smp.area, 2 * (1.0 * 0.75 + 1.0 * 0.5 + 0.75 * 0.5), 1e-12);
+  EXPECT_NEAR(smp.size, std::sqrt(1.0 + 0.5625 + 0.25), 1e-12);
+  for (const Vec3& n : smp.nrm) EXPECT_NEAR(norm(n), 1.0, 1e-12);
+  // A corner's area-weighted normal points out along the diagonal's octant.
+  for (size_t i = 0; i < smp.pts.size(); ++i) {
+    const Vec3 out = smp.pts[i] - Vec3{0.5, 0.375, 0.25};
+    EXPECT_GT(dot(out, smp.nrm[i]), 0);
+  }
+  EXPECT_EQ(sampleFaces(s, fm, {}).pts.size(), 0u);
+  EXPECT_EQ(sampleFaces(s, fm, {}).size, 0.0);
+}
+
+TEST(TypingSample, TolerancesTakeTheLargerOfFloorAndRelative) {
+  TypingParams p;
+  p.fit_abs_tol = 1e-5;
+  p.fit_rel_tol = 3e-4;
+  EXPECT_DOUBLE_EQ(tolerance(p, 1.0), 3e-4);
+  EXPECT_DOUBLE_EQ(tolerance(p, 0.01), 1e-5);
+  p.exact_abs_tol = 1e-7;
+  p.row_fit_rel_tol = 1e-5;
+  EXPECT_DOUBLE_EQ(exactTolerance(p, 1.0), 1e-5);
+  EXPECT_DOUBLE_EQ(exactTolerance(p, 1e-3), 1e-7);
+  EXPECT_EQ(minPoints(SurfaceType::Plane), 3u);
+  EXPECT_EQ(minPoints(SurfaceType::Torus), 10u);
+  EXPECT_EQ(minPoints(SurfaceType::Freeform), 0u);
+}
