@@ -128,6 +128,11 @@ void checkOutputs(const std::string& mesh_path, const std::string& prefix, bool 
     EXPECT_TRUE(j["timings"][k].is_number()) << k;
     EXPECT_GE(j["timings"][k].get<double>(), 0.0) << k;
   }
+  // Typing's passes that always run, each timed.
+  for (const char* k : {"bodies", "type", "graph", "refit"}) {
+    ASSERT_TRUE(j["timings"]["typing_passes"].contains(k)) << k;
+    EXPECT_GE(j["timings"]["typing_passes"][k].get<double>(), 0.0) << k;
+  }
   const auto& regions = j["regions"];
   ASSERT_TRUE(regions.is_array());
   ASSERT_GT(regions.size(), 0u);
