@@ -121,8 +121,9 @@ struct TypingParams {
   // (degrees, area weighted) of its normal at their centroids.
   double curved_normal_deg = 15.0;
   // Regions that fit nothing (freeform) with at least this many faces are
-  // re-segmented on their own by §4's Algorithm 1; the pieces that fit a
-  // primitive are kept (0 disables).
+  // re-segmented on their own by §4's Algorithm 1 (the Resegment callback
+  // below; none without one); the pieces that fit a primitive are kept (0
+  // disables).
   uint32_t split_min_faces = 4;
   // ...and a plane piece of that split is kept only when its area exceeds
   // this times the largest neighbouring face of the region (paper §4.3's

@@ -20,6 +20,7 @@ struct Context {
   const Adjacency& adj;
   const FaceMetrics& fm;  // faceMetrics(m)
   const TypingParams& p;
+  const Resegment& resegment;  // §4 on a sub-mesh (empty: no re-segmentation)
   Region type(const std::vector<uint32_t>& faces, const Primitive& hint = {}) const {
     return typeFaces(m, fm, faces, p, hint);
   }
@@ -47,8 +48,8 @@ struct State {
 void splitBodies(const Context& cx, State& st);
 // type_region.cpp: types every region (typeFaces, with its input's hint).
 void typeRegions(const Context& cx, State& st);
-// resegment.cpp: freeform regions are re-segmented by §4 (resegment).
-void resegmentFreeform(const Context& cx, State& st, const Resegment& resegment);
+// resegment.cpp: freeform regions are re-segmented by §4 (cx.resegment).
+void resegmentFreeform(const Context& cx, State& st);
 // blends.cpp: spheres and tori grown in the regions still freeform.
 void growBlends(const Context& cx, State& st);
 // tiny.cpp: tiny regions dissolve face by face into neighbours.

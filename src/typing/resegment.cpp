@@ -82,9 +82,9 @@ struct Split {
 
 // Region `faces`'s split: the fitting pieces kept, the others pooled into
 // connected parts and retyped. apply false: the region stays whole.
-Split splitOne(const Context& cx, const std::vector<uint32_t>& faces, const Resegment& resegment) {
+Split splitOne(const Context& cx, const std::vector<uint32_t>& faces) {
   Split out;
-  Pieces pieces = resegmentPieces(cx.m, faces, resegment);
+  Pieces pieces = resegmentPieces(cx.m, faces, cx.resegment);
   if (pieces.size() <= 1) return out;
   std::vector<Region> tp;
   for (const auto& pc : pieces) tp.push_back(cx.type(pc));
@@ -124,7 +124,7 @@ Split splitOne(const Context& cx, const std::vector<uint32_t>& faces, const Rese
 
 }  // namespace
 
-void resegmentFreeform(const Context& cx, State& st, const Resegment& resegment) {
+void resegmentFreeform(const Context& cx, State& st) {
   // Each region's split depends on its own faces only: computed in
   // parallel, applied in region order.
   std::vector<int32_t> cand;
@@ -132,7 +132,7 @@ void resegmentFreeform(const Context& cx, State& st, const Resegment& resegment)
     if (st.typed[r].type == SurfaceType::Freeform && st.faces[r].size() >= cx.p.split_min_faces) cand.push_back(r);
   std::vector<Split> splits(cand.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, cand.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t c = range.begin(); c < range.end(); ++c) splits[c] = splitOne(cx, st.faces[cand[c]], resegment);
+    for (size_t c = range.begin(); c < range.end(); ++c) splits[c] = splitOne(cx, st.faces[cand[c]]);
   });
   for (size_t c = 0; c < cand.size(); ++c)
     if (splits[c].apply) st.replaceByPieces(cand[c], splits[c].pieces, splits[c].tp);

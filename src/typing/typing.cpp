@@ -14,40 +14,39 @@ using namespace typing;
 void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics& metrics, std::vector<int32_t>& rof,
                          std::vector<Region>& regions, const TypingParams& p, const Resegment& resegment,
                          std::vector<TypingPassTime>* pass_times) {
-  const Context cx{m, adj, metrics, p};
+  const Context cx{m, adj, metrics, p, resegment};
   State st{rof, regions, {}, {}, {}, {}, {}, {}};
+  // The passes in order; each runs when its parameters enable it.
   struct Pass {
     const char* name;
     bool on;
-    void (*run)(const Context&, State&, const Resegment&);
+    void (*run)(const Context&, State&);
   };
   const Pass passes[] = {
       // Regions split where they span touching bodies (bodies.cpp).
-      {"bodies", true, [](const Context& c, State& s, const Resegment&) { splitBodies(c, s); }},
-      // Each region typed alone: plane .. torus or freeform (type_region.cpp).
-      {"type", true, [](const Context& c, State& s, const Resegment&) { typeRegions(c, s); }},
-      // Freeform regions re-segmented by §4; fitting pieces kept (resegment.cpp).
+      {"bodies", true, splitBodies},
+      // Each region typed alone: plane .. torus, or freeform (type_region.cpp).
+      {"type", true, typeRegions},
+      // Freeform regions re-segmented by §4; the fitting pieces kept (resegment.cpp).
       {"resegment", p.split_min_faces > 0 && bool(resegment), resegmentFreeform},
       // Spheres and tori grown in the regions still freeform (blends.cpp).
-      {"blends", p.blend_min_region_faces > 0,
-       [](const Context& c, State& s, const Resegment&) { growBlends(c, s); }},
+      {"blends", p.blend_min_region_faces > 0, growBlends},
       // Tiny regions dissolved face by face into their neighbours (tiny.cpp).
-      {"tiny", p.merge && p.tiny_region_faces > 0,
-       [](const Context& c, State& s, const Resegment&) { dissolveTiny(c, s); }},
+      {"tiny", p.merge && p.tiny_region_faces > 0, dissolveTiny},
       // The region graph the merges work on (region_graph.cpp).
-      {"graph", true, [](const Context& c, State& s, const Resegment&) { buildGraph(c, s); }},
+      {"graph", true, buildGraph},
       // Same-surface neighbours and torus rows merged (merge_surfaces.cpp, row_chains.cpp).
-      {"merge_surfaces", p.merge, [](const Context& c, State& s, const Resegment&) { mergeSurfaces(c, s); }},
+      {"merge_surfaces", p.merge, mergeSurfaces},
       // Chains of tiny smooth-joined planes become one region (facet_chains.cpp).
-      {"facet_chains", p.merge && p.facet_chain_min > 0,
-       [](const Context& c, State& s, const Resegment&) { chainFacets(c, s); }},
+      {"facet_chains", p.merge && p.facet_chain_min > 0, chainFacets},
       // Merged regions refitted, all numbered by first face (refit.cpp).
-      {"refit", true, [](const Context& c, State& s, const Resegment&) { refitAndRenumber(c, s); }},
+      {"refit", true, refitAndRenumber},
   };
+  // A cancel check between passes goes at the top of this loop.
   for (const Pass& pass : passes) {
     if (!pass.on) continue;
     const auto t0 = std::chrono::steady_clock::now();
-    pass.run(cx, st, resegment);
+    pass.run(cx, st);
     if (pass_times)
       pass_times->push_back({pass.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
   }

@@ -45,7 +45,7 @@ TEST(TypingResegment, FreeformBoxSplitsIntoItsSixPlanes) {
   test::PassRig rig(normalized(fx.mesh), std::vector<int32_t>(fx.mesh.numFaces(), 0));
   rig.typeAll();
   ASSERT_EQ(rig.st->typed[0].type, SurfaceType::Freeform);
-  typing::resegmentFreeform(rig.cx(), *rig.st, test::sparseResegment());
+  typing::resegmentFreeform(rig.cx(), *rig.st);
   ASSERT_EQ(rig.st->size(), 6);
   for (int32_t r = 0; r < 6; ++r) {
     EXPECT_EQ(rig.st->typed[r].type, SurfaceType::Plane);
@@ -54,8 +54,7 @@ TEST(TypingResegment, FreeformBoxSplitsIntoItsSixPlanes) {
   // A callback that finds nothing leaves the region whole.
   test::PassRig none(normalized(fx.mesh), std::vector<int32_t>(fx.mesh.numFaces(), 0));
   none.typeAll();
-  typing::resegmentFreeform(none.cx(), *none.st, [](const Mesh& sub, const Adjacency&) {
-    return std::vector<int32_t>(sub.numFaces(), -1);
-  });
+  none.resegment = [](const Mesh& sub, const Adjacency&) { return std::vector<int32_t>(sub.numFaces(), -1); };
+  typing::resegmentFreeform(none.cx(), *none.st);
   EXPECT_EQ(none.st->size(), 1);
 }

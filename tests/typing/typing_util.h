@@ -41,6 +41,7 @@ struct PassRig {
   TypingParams p;
   std::vector<int32_t> rof;
   std::vector<Region> input;
+  Resegment resegment = sparseResegment();
   std::optional<typing::State> st;
 
   PassRig(const Mesh& scaled, std::vector<int32_t> labels, const TypingParams& params = {})
@@ -52,7 +53,7 @@ struct PassRig {
   }
   PassRig(const PassRig&) = delete;
   PassRig& operator=(const PassRig&) = delete;
-  typing::Context cx() const { return {s, adj, fm, p}; }
+  typing::Context cx() const { return {s, adj, fm, p, resegment}; }
   // The first two passes: bodies and per-region typing.
   void typeAll() {
     typing::splitBodies(cx(), *st);
