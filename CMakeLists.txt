@@ -55,6 +55,7 @@ message(STATUS "cadseg: STEP tessellation (OCCT): ${CADSEG_HAVE_OCCT}")
 
 add_subdirectory(src)
 add_subdirectory(apps/cli)
+include(cmake/install.cmake)
 
 if(CADSEG_TESTS)
   enable_testing()

@@ -11,6 +11,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
+#include "cadseg/params.h"
 
 namespace cadseg {
 
@@ -39,26 +40,10 @@ Primitive toInput(const Primitive& p, const Normalization& nz) {
   return q;
 }
 
-void checkParams(const PipelineParams& p) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw Error(std::string("parameter ") + name + " must be a positive number (got " + std::to_string(v) + ")");
-  };
-  positive(p.typing.fit_abs_tol, "typing.fit_abs_tol");
-  positive(p.typing.fit_rel_tol, "typing.fit_rel_tol");
-  positive(p.typing.max_dev_factor, "typing.max_dev_factor");
-  positive(p.typing.merge_factor, "typing.merge_factor");
-  if (!(p.typing.absorb_area >= 0 && p.typing.absorb_area < 1))
-    throw Error("parameter typing.absorb_area must be in [0, 1)");
-  if (!(p.typing.blend_failure_share >= 0 && p.typing.blend_failure_share <= 1))
-    throw Error("parameter typing.blend_failure_share must be in [0, 1] (default 0.125)");
-  if (p.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
-}
-
 }  // namespace
 
 Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progress& progress) {
-  checkParams(params);
+  validate(params);
   auto report = [&](const char* stage, double frac) {
     if (progress) progress(stage, frac);
   };

@@ -114,9 +114,6 @@ TEST(Pipeline, RejectsBadParams) {
   PipelineParams p;
   p.typing.fit_rel_tol = 0;
   rejects(p, "fit_rel_tol");
-  p = {};
-  p.typing.absorb_area = 1;
-  rejects(p, "absorb_area");
   for (double bad : {-0.5, 1.5, std::nan("")}) {
     p = {};
     p.typing.blend_failure_share = bad;

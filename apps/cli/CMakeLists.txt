@@ -2,11 +2,10 @@ file(GLOB CADSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(cadseg_cli ${CADSEG_CLI_SOURCES})
 set_target_properties(cadseg_cli PROPERTIES OUTPUT_NAME cadseg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(cadseg_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HTTPLIB_INCLUDE_DIR})
-target_link_libraries(cadseg_cli PRIVATE cadseg CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${HTTPLIB_LIBRARY})
+target_link_libraries(cadseg_cli PRIVATE cadseg cadseg_synth CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${HTTPLIB_LIBRARY})
 if(TARGET cadseg_step)
   target_link_libraries(cadseg_cli PRIVATE cadseg_step)
 endif()
-target_compile_definitions(cadseg_cli PRIVATE CADSEG_VERSION="${PROJECT_VERSION}")
 # The viewer page is compiled in, so `cadseg view` needs no files at run time.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/viewer.html)
 file(READ ${PROJECT_SOURCE_DIR}/web/viewer.html VIEWER_HTML)

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli.h"
-#include "params.h"
+#include "cadseg/params.h"
 
 namespace cadseg::cli {
 namespace {
@@ -14,7 +14,7 @@ CommandRegistrar reg{{"params", 80,
                                                   "`cadseg segment --params FILE.json`; edit and pass it back)");
                       },
                       [] {
-                        std::cout << paramsToJson(PipelineParams{}).dump(2) << "\n";
+                        std::cout << paramsToJson(PipelineParams{}) << "\n";
                         return 0;
                       }}};
 

@@ -11,6 +11,7 @@
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
+#include "cadseg/version.h"
 #include "cli.h"
 #include "params.h"
 #include "progress.h"
@@ -79,7 +80,7 @@ int runSegment() {
     std::copy(c.begin(), c.end(), rgb.begin() + 3 * f);
   }
   nlohmann::ordered_json j;
-  j["cadseg_version"] = CADSEG_VERSION;
+  j["cadseg_version"] = version();
   j["input"] = {{"file", fs::path(g.in.path).filename().string()},
                 {"format", lm.format},
                 {"triangles", info.triangles},
@@ -90,7 +91,7 @@ int runSegment() {
                 {"components", info.components},
                 {"total_area", info.total_area},
                 {"bbox", {{"min", vec(info.box.min)}, {"max", vec(info.box.max)}}}};
-  j["parameters"] = paramsToJson(params);
+  j["parameters"] = paramsJson(params);
   const PipelineStats& st = seg.stats;
   std::map<std::string, size_t> per_type;
   for (const Region& r : seg.regions) per_type[toString(r.type)]++;

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cadseg/error.h"
+#include "cadseg/version.h"
 #include "cli.h"
 
 int main(int argc, char** argv) {
@@ -14,7 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cadseg — segment CAD triangle meshes into planes, cylinders, cones and blend regions\n"
                "(Xiao, Lin, Xian, Gao: CAD mesh model segmentation by clustering, 2011, and beyond).\n"
                "Run `cadseg VERB --help` for each verb's options."};
-  app.set_version_flag("--version", std::string("cadseg ") + CADSEG_VERSION);
+  app.set_version_flag("--version", std::string("cadseg ") + cadseg::version());
   app.require_subcommand(1);
   auto& cmds = registry();
   std::stable_sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.order < b.order; });

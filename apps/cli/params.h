@@ -1,29 +1,30 @@
-// Every pipeline parameter by name: one list (visitParams) drives the
-// command-line options, `cadseg params`, `--params FILE.json` and the
-// parameters recorded in PREFIX.json.
+// The command-line side of the parameter registry (cadseg/params.h): one
+// option per registered flag, `--params FILE.json`, and the parameters
+// recorded in PREFIX.json. The names, help and ranges live in the library.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <deque>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
+#include "cadseg/params.h"
 #include "cadseg/pipeline.h"
 
 namespace cadseg::cli {
 
-nlohmann::ordered_json paramsToJson(const PipelineParams& p);
-// Applies the keys present in j; unknown sections or keys are an error.
-void paramsFromJson(const nlohmann::json& j, PipelineParams& p, const std::string& source);
+// paramsToJson as a JSON value, in the registry's order.
+nlohmann::ordered_json paramsJson(const PipelineParams& p);
 
-// Adds one option per parameter (bound into `bound`) plus --params FILE.
+// Filled by addParamOptions: --params FILE and one option per parameter
+// with a flag, each holding its text as given (checked by setParam).
 struct ParamOptions {
-  PipelineParams bound;
   std::string params_file;
   struct Entry {
-    std::string section, key;
-    CLI::Option* opt;
+    const ParamInfo* info;
+    std::string text;
+    CLI::Option* opt = nullptr;
   };
-  std::vector<Entry> entries;
+  std::deque<Entry> entries;  // stable addresses: CLI11 binds into them
 };
 void addParamOptions(CLI::App* cmd, ParamOptions& po);
 // Defaults <- --params file <- options given on the command line.

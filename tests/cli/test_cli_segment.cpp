@@ -361,7 +361,7 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
       {"segment",
        {"--output", "--threads", "--quiet", "--obj", "--params", "--seed", "--split-log-m", "--no-split", "--split-rule",
         "--alpha-p", "--needle-ratio", "--hough-angle", "--hough-rho", "--hough-votes", "--gauss-dist", "--alpha-angle",
-        "--alpha-area", "--beta-r", "--refine-depth", "--beta-g", "--beta-c", "--fit-rel-tol", "--absorb-area",
+        "--alpha-area", "--beta-r", "--refine-depth", "--beta-g", "--beta-c", "--fit-rel-tol",
         "--weld-tolerance", "--max-triangles"}},
       {"eval", {"--json"}},
       {"params", {"--help"}},
