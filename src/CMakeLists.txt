@@ -12,7 +12,8 @@ file(GLOB_RECURSE CADSEG_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 list(APPEND CADSEG_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.cpp ${CMAKE_CURRENT_SOURCE_DIR}/params.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/params_registry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/params_registry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/progress.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
 set(CADSEG_INC ${PROJECT_SOURCE_DIR}/include)
 set(CADSEG_GEN_INC ${PROJECT_BINARY_DIR}/include)
 configure_file(${CADSEG_INC}/cadseg/version.h.in ${CADSEG_GEN_INC}/cadseg/version.h @ONLY)

@@ -44,20 +44,33 @@ Primitive toInput(const Primitive& p, const Normalization& nz) {
 
 Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progress& progress) {
   validate(params);
-  auto report = [&](const char* stage, double frac) {
-    if (progress) progress(stage, frac);
+  // Each stage's share of the run (progress.h); the long passes report
+  // within theirs.
+  ProgressMonitor monitor(progress);
+  ProgressMonitor* const pm = progress ? &monitor : nullptr;
+  monitor.plan("split", 0.0, 0.1);
+  monitor.plan("sparse", 0.1, 0.4);
+  monitor.plan("curvature", 0.4, 0.6);
+  monitor.plan("meanshift", 0.6, 0.8);
+  monitor.plan("typing", 0.8, 1.0);
+  monitor.plan("done", 1.0, 1.0);
+  auto report = [&](const char* stage) {
+    if (pm) pm->at(stage, 0.0);
   };
   Segmentation out;
   const size_t nf = mesh.numFaces();
   out.stats.f = nf;
-  if (nf == 0) return out;
+  if (nf == 0) {
+    report("done");
+    return out;
+  }
 
   Normalization nz;
   const Mesh s = normalized(mesh, &nz);
   const Adjacency adj = buildAdjacency(s);
 
   // §3: sparse / dense.
-  report("split", 0.0);
+  report("split");
   auto t0 = std::chrono::steady_clock::now();
   const SplitResult split = splitSparseDense(s, adj, params.split);
   out.stats.T_c = seconds(t0);
@@ -71,22 +84,25 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   for (uint8_t d : to_dense) out.stats.f_d += d;
 
   // §4: planes, cylinders, cones (and dense faces glued to planar patches).
-  report("sparse", 0.1);
+  report("sparse");
   t0 = std::chrono::steady_clock::now();
   // Fits inside run on TBB; --threads bounds them (as for typing below).
   tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
   SparseResult sparse;
-  arena.execute([&] { sparse = segmentSparse(s, adj, to_dense, params.sparse); });
+  SparseParams sp = params.sparse;
+  sp.monitor = pm;
+  arena.execute([&] { sparse = segmentSparse(s, adj, to_dense, sp); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
 
   // §5: whatever §4 left (dense faces, and sparse faces in no region).
-  report("dense", 0.4);
+  report("curvature");
   std::vector<uint8_t> rest(nf, 0);
   for (size_t f = 0; f < nf; ++f) rest[f] = sparse.region_of_face[f] < 0;
   CurvatureParams cp = params.curvature;
   MeanShiftParams mp = params.meanshift;
   if (params.threads) cp.threads = mp.threads = params.threads;
+  cp.monitor = mp.monitor = pm;
   const DenseResult dense = segmentDense(s, adj, rest, cp, mp);
   out.stats.T_u = dense.seconds_curvature;
   out.stats.T_m = dense.seconds_meanshift;
@@ -94,7 +110,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   for (uint8_t r : rest) out.stats.n_f += r;
 
   // Typing and same-surface merging over all regions.
-  report("typing", 0.8);
+  report("typing");
   t0 = std::chrono::steady_clock::now();
   const int32_t ns = int32_t(sparse.regions.size());
   std::vector<int32_t> rof(nf, -1);
@@ -131,7 +147,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   }
   out.region_of_face = std::move(rof);
   out.regions = std::move(regions);
-  report("done", 1.0);
+  report("done");
   return out;
 }
 

@@ -61,7 +61,7 @@ int runSegment() {
   const MeshInfo info = meshInfo(lm.mesh, adj);
 
   ProgressBar bar(!g.quiet && lm.mesh.numFaces() > 20000);
-  const Segmentation seg = segment(lm.mesh, params, [&](const char* s, double f) { bar.update(s, f); });
+  const Segmentation seg = segment(lm.mesh, params, [&](std::string_view s, double f) { return bar.update(s, f); });
   bar.finish();
 
   // Compose every output in memory first; each is then written atomically.

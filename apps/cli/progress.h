@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <unistd.h>
 
 namespace cadseg::cli {
@@ -10,14 +11,16 @@ class ProgressBar {
  public:
   explicit ProgressBar(bool enabled) : on_(enabled && ::isatty(2)) {}
   ~ProgressBar() { finish(); }
-  void update(const char* stage, double frac) {
-    if (!on_) return;
+  // A cadseg::Progress: draws and never cancels.
+  bool update(std::string_view stage, double frac) {
+    if (!on_) return true;
     const int width = 30, n = int(frac * width + 0.5);
     std::string bar(size_t(n), '#');
     bar.resize(width, ' ');
-    std::fprintf(stderr, "\r[%s] %3d%% %-10s", bar.c_str(), int(frac * 100 + 0.5), stage);
+    std::fprintf(stderr, "\r[%s] %3d%% %-10.*s", bar.c_str(), int(frac * 100 + 0.5), int(stage.size()), stage.data());
     std::fflush(stderr);
     drawn_ = true;
+    return true;
   }
   void finish() {
     if (on_ && drawn_) std::fprintf(stderr, "\r%60s\r", "");

@@ -9,6 +9,8 @@
 
 namespace cadseg {
 
+class ProgressMonitor;  // cadseg/progress.h
+
 enum class CurvatureMethod {
   Exact,        // cadseg's default: A_in integrated exactly (src/dense/curvature.cpp)
   PaperSphere,  // the paper's: 80 spherical triangles, crossing ones refined (curvature_paper.cpp)
@@ -30,6 +32,7 @@ struct CurvatureParams {
   // evaluates a second time at the centroid lifted by ⅛ H₀ · mean |v_i − P|².
   bool lift_centroid = true;
   int threads = 0;           // 0 = all cores; results identical for any count
+  ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
 
 struct MeanShiftParams {
@@ -70,6 +73,7 @@ struct MeanShiftParams {
   // pooled best IoU against 0.69 / 0.89 off). 0 = off.
   double relative_bandwidth = 0;
   int threads = 0;           // 0 = all cores; results identical for any count
+  ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
 
 // Flat-kernel mean shift of paper §5.2 on x_i = (P_i, c_i) with bandwidths

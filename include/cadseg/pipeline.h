@@ -2,12 +2,12 @@
 // src/pipeline.cpp knows the stage order.
 #pragma once
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "cadseg/dense.h"
 #include "cadseg/mesh.h"
+#include "cadseg/progress.h"
 #include "cadseg/segmentation.h"
 #include "cadseg/sparse.h"
 #include "cadseg/split.h"
@@ -50,10 +50,9 @@ struct Segmentation {
   PipelineStats stats;
 };
 
-// progress(stage name, fraction 0..1) may be empty.
-using Progress = std::function<void(const char*, double)>;
-
-// mesh: welded, in input units. Throws cadseg::Error on bad parameters.
+// mesh: welded, in input units. Throws cadseg::Error on bad parameters
+// (validate(), cadseg/params.h) and cadseg::Cancelled when progress (may be
+// empty; cadseg/progress.h) returns false.
 Segmentation segment(const Mesh& mesh, const PipelineParams& params = {}, const Progress& progress = {});
 
 }  // namespace cadseg

@@ -11,6 +11,8 @@
 
 namespace cadseg {
 
+class ProgressMonitor;  // cadseg/progress.h
+
 // Every number of paper §4 is a parameter with the paper's value as default;
 // the ones the paper leaves open and cadseg's additions say so. Lengths are
 // in the scaled frame of §3 (bounding box's longest edge = 1).
@@ -100,6 +102,7 @@ struct SparseParams {
   // the longest edge of the face (or the patch's box diagonal).
   double fit_abs_tol = 2e-6;
   double fit_rel_tol = 1e-3;
+  ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
 
 // The paper's §4 alone: every cadseg addition off (uniform triples, |ρ|

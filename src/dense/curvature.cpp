@@ -32,6 +32,7 @@
 
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
+#include "cadseg/progress.h"
 #include "dense/bvh.h"
 #include "dense/curvature_paper.h"
 
@@ -164,6 +165,7 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, normal) : dense::PseudoNormals{};
 
   auto work = [&](const tbb::blocked_range<size_t>& range) {
+    if (params.monitor) params.monitor->add("curvature", range.size(), faces.size());  // may throw Cancelled
     std::vector<uint32_t> local;
     local.reserve(256);
     for (size_t i = range.begin(); i < range.end(); ++i) {

@@ -21,6 +21,7 @@
 
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
+#include "cadseg/progress.h"
 #include "dense/kdtree.h"
 
 namespace cadseg {
@@ -79,6 +80,7 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
   std::vector<int> iters(seeds.size(), 0);
   const double tg = params.tolerance * h_g, tc = params.tolerance * h_c;
   auto work = [&](const tbb::blocked_range<size_t>& range) {
+    if (params.monitor) params.monitor->poll();  // may throw Cancelled
     for (size_t s = range.begin(); s < range.end(); ++s) {
       Vec3 y{seeds[s][0], seeds[s][1], seeds[s][2]};
       double yc = seeds[s][3];

@@ -8,6 +8,7 @@
 
 #include "cadseg/dense.h"
 #include "cadseg/error.h"
+#include "cadseg/progress.h"
 #include "dense/merge.h"
 
 namespace cadseg {
@@ -71,6 +72,7 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::ve
   int32_t offset = 0;
   std::vector<double> tol(res.groups, 0.0);
   for (size_t gi = 0; gi < members.size(); ++gi) {
+    if (mparams.monitor) mparams.monitor->at("meanshift", double(gi) / double(members.size()));
     const auto& mem = members[gi];
     Bounds b;
     std::vector<Vec3> P(mem.size());

@@ -34,6 +34,7 @@
 #include <random>
 #include <unordered_map>
 
+#include "cadseg/progress.h"
 #include "sparse/internal.h"
 
 namespace cadseg::sparse_detail {
@@ -355,6 +356,7 @@ std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, c
   // through the touched list).
   std::vector<uint32_t> gained, gained_touched;
   while (act.size() >= min_pts) {
+    if (prm.monitor) prm.monitor->at("sparse", 1.0 - double(act.size()) / double(N));  // may throw Cancelled
     acc.clear();
     for (uint32_t q : exhausted_list)
       if (pos[q] != kNone && !dropped_for_good[q]) addSeed(q);
