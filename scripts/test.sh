@@ -8,3 +8,5 @@ BUILD=${BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CADSEG_CMAKE_ARGS:-}
 cmake --build "$BUILD" -j"$(nproc)"
 ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
+# The installed library from another CMake project (examples/consumer).
+bash scripts/consumer-test.sh "$BUILD"
