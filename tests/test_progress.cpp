@@ -52,7 +52,9 @@ TEST(Progress, StagesInOrderSharesNonDecreasingEndingAtOne) {
     ++per_stage[pos];
     EXPECT_GE(calls[k].share, 0.0);
     EXPECT_LE(calls[k].share, 1.0);
-    if (k) EXPECT_GE(calls[k].share, calls[k - 1].share) << calls[k].stage;
+    if (k) {
+      EXPECT_GE(calls[k].share, calls[k - 1].share) << calls[k].stage;
+    }
   }
   for (size_t s = 0; s < kStages.size(); ++s) EXPECT_GE(per_stage[s], 1u) << kStages[s] << " never reported";
   EXPECT_EQ(calls.back().stage, "done");
@@ -61,8 +63,11 @@ TEST(Progress, StagesInOrderSharesNonDecreasingEndingAtOne) {
   // shares inside their planned range (curvature [0.4, 0.6]).
   EXPECT_GE(per_stage[1], 2u);  // Hough loop
   EXPECT_GE(per_stage[2], 2u);  // curvature chunks
-  for (const Call& c : calls)
-    if (c.stage == "curvature") EXPECT_TRUE(c.share >= 0.4 && c.share <= 0.6) << c.share;
+  for (const Call& c : calls) {
+    if (c.stage == "curvature") {
+      EXPECT_TRUE(c.share >= 0.4 && c.share <= 0.6) << c.share;
+    }
+  }
 }
 
 TEST(Progress, CancelAtEachStageThrowsCancelled) {

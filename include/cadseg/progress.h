@@ -3,8 +3,9 @@
 // Hough loop, §5's curvature and mean-shift loops); it returns true to go
 // on, false to cancel, and segment() then throws cadseg::Cancelled and
 // returns nothing. Stages in order: split, sparse, curvature, meanshift,
-// typing, done (1.0); shares never decrease. The callback may run on a
-// worker thread, never on two at once. Results do not depend on it.
+// typing, done (1.0; always last); meanshift is not reported when §5 has
+// no dense group. Shares never decrease. The callback may run on a worker
+// thread, never on two at once. Results do not depend on it.
 #pragma once
 #include <atomic>
 #include <cstddef>

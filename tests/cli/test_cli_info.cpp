@@ -1,8 +1,9 @@
-// `cadseg info` end to end: JSON keys, exit codes, messages.
+// `cadseg info` end to end: JSON keys, exit codes, messages; `cadseg --version`.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cadseg/io.h"
+#include "cadseg/version.h"
 #include "test_util.h"
 
 using namespace cadseg;
@@ -39,4 +40,13 @@ TEST(CliInfo, HelpListsTheVerb) {
   EXPECT_NE(out.find("info"), std::string::npos);
   ASSERT_EQ(test::runCommand(test::cadsegBinary() + " info --help", &out), 0);
   EXPECT_NE(out.find("--weld-tolerance"), std::string::npos);
+}
+
+TEST(CliInfo, VersionIsTheLibraryVersion) {
+  std::string out;
+  ASSERT_EQ(test::runCommand(test::cadsegBinary() + " --version", &out), 0) << out;
+  EXPECT_EQ(out, std::string("cadseg ") + cadseg::version() + "\n");
+  EXPECT_EQ(std::string(cadseg::version()), std::to_string(CADSEG_VERSION_MAJOR) + "." +
+                                                std::to_string(CADSEG_VERSION_MINOR) + "." +
+                                                std::to_string(CADSEG_VERSION_PATCH));
 }

@@ -382,3 +382,34 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
   }
   EXPECT_GE(checked, 7u);
 }
+
+// Option values are parsed by the library's registry: malformed or out of
+// range, the run stops with exit 2, the parameter's name and its range.
+TEST(CliParams, FlagsAreParsedStrictlyWithTheRange) {
+  test::TempDir dir;
+  const std::string stl = demoPart(dir, "box");
+  const struct {
+    const char* args;
+    const char* expect;
+  } cases[] = {
+      {"--seed 1abc", "sparse.seed"},       {"--seed 0x10", "[0, 9007199254740992]"},
+      {"--tiny-area nan", "split.tiny_area"}, {"--hough-angle 181", "[0, 180] degrees"},
+      {"--beta-r 0", "(0, 100]"},           {"--typing-merge maybe", "true or false"},
+      {"--split-rule fast", "paper or robust"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    std::string out;
+    EXPECT_EQ(segmentCmd(stl, dir.file("x"), c.args, &out), 2) << out;
+    EXPECT_NE(out.find(c.expect), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.pred.txt"))) << "output left behind";
+  }
+  std::string out;
+  EXPECT_EQ(segmentCmd(stl, dir.file("ok"), "--seed 3 --no-split --split-log-m -2.5 --typing-merge false", &out), 0)
+      << out;
+  const auto j = nlohmann::json::parse(readAll(dir.file("ok.json")));
+  EXPECT_EQ(j["parameters"]["sparse"]["seed"], 3);
+  EXPECT_EQ(j["parameters"]["split"]["no_split"], true);
+  EXPECT_EQ(j["parameters"]["split"]["log_m_threshold"], -2.5);
+  EXPECT_EQ(j["parameters"]["typing"]["merge"], false);
+}
