@@ -97,13 +97,18 @@ int runView() {
   srv.Get("/api/info", [&](const httplib::Request&, httplib::Response& res) {
     res.set_content(nlohmann::json{{"file", file}, {"triangles", lm.mesh.numFaces()}}.dump(), "application/json");
   });
+  srv.Get("/api/params", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(paramsSchema().dump(), "application/json");
+  });
   srv.Get("/api/mesh", [&](const httplib::Request&, httplib::Response& res) {
     res.set_content(blob, "application/octet-stream");
   });
   srv.Get("/api/segment", [&](const httplib::Request& req, httplib::Response& res) {
     PipelineParams p = params;
     try {
-      if (req.has_param("split_log_m")) p.split.log_m_threshold = std::stod(req.get_param_value("split_log_m"));
+      // Any parameter by key ("sparse.seed=3"), parsed strictly; split_log_m
+      // is the page's name for split.log_m_threshold.
+      for (const auto& [k, v] : req.params) setParam(p, k == "split_log_m" ? "split.log_m_threshold" : k, v);
       std::lock_guard<std::mutex> lock(mu);
       res.set_content(segmentationJson(lm.mesh, p), "application/json");
     } catch (const std::exception& e) {

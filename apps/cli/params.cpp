@@ -31,6 +31,22 @@ std::string typeName(const ParamInfo& i) {
 
 nlohmann::ordered_json paramsJson(const PipelineParams& p) { return nlohmann::ordered_json::parse(paramsToJson(p)); }
 
+nlohmann::ordered_json paramsSchema() {
+  static const char* const kType[] = {"bool", "int", "real", "optional_real", "choice"};
+  const PipelineParams d;
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const ParamInfo& i : paramRegistry()) {
+    nlohmann::ordered_json e = {{"key", i.key()}, {"flag", i.flag}, {"symbol", i.symbol}, {"type", kType[int(i.type)]}};
+    if (i.type != ParamType::Bool && i.type != ParamType::Choice)
+      e.update({{"min", i.min}, {"max", i.max}, {"min_open", i.min_open}});
+    if (i.type == ParamType::Choice) e["choices"] = i.choices;
+    e.update({{"unit", i.unit}, {"range", i.range()}, {"help", i.help}, {"default", paramText(d, i)},
+              {"in_files", i.in_files}});
+    a.push_back(std::move(e));
+  }
+  return a;
+}
+
 void addParamOptions(CLI::App* cmd, ParamOptions& po) {
   cmd->add_option("--params", po.params_file, "JSON file of parameters (format: `cadseg params`); options given here override it")
       ->check(CLI::ExistingFile);

@@ -14,6 +14,10 @@ namespace cadseg::cli {
 
 // paramsToJson as a JSON value, in the registry's order.
 nlohmann::ordered_json paramsJson(const PipelineParams& p);
+// The registry itself, for other front ends (`cadseg params --schema`,
+// `cadseg view`'s /api/params): one object per parameter with key, flag,
+// symbol, type, min, max, min_open, choices, unit, help, default, in_files.
+nlohmann::ordered_json paramsSchema();
 
 // Filled by addParamOptions: --params FILE and one option per parameter
 // with a flag, each holding its text as given (checked by setParam).

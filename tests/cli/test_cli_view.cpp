@@ -163,6 +163,24 @@ TEST(CliView, ServesThePageAndTheApi) {
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 400);
 
+  // Parameters by key, strictly; the registry for the page to build on.
+  auto seeded = cli.Get("/api/segment?sparse.seed=3");
+  ASSERT_TRUE(seeded);
+  EXPECT_EQ(seeded->status, 200);
+  for (const char* q : {"/api/segment?split_log_m=-8abc", "/api/segment?sparse.seed=0x10", "/api/segment?no.such=1"}) {
+    auto r = cli.Get(q);
+    ASSERT_TRUE(r) << q;
+    EXPECT_EQ(r->status, 400) << q;
+  }
+  auto schema = cli.Get("/api/params");
+  ASSERT_TRUE(schema);
+  EXPECT_EQ(schema->status, 200);
+  const auto js = nlohmann::json::parse(schema->body);
+  ASSERT_TRUE(js.is_array());
+  bool seed = false;
+  for (const auto& e : js) seed = seed || (e["key"] == "sparse.seed" && e["flag"] == "--seed" && e["default"] == "1");
+  EXPECT_TRUE(seed) << schema->body.substr(0, 400);
+
   auto missing = cli.Get("/no/such/route");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);
