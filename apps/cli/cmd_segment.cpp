@@ -11,6 +11,7 @@
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
+#include "cadseg/version.h"
 #include "cli.h"
 #include "params.h"
 #include "progress.h"
@@ -60,7 +61,7 @@ int runSegment() {
   const MeshInfo info = meshInfo(lm.mesh, adj);
 
   ProgressBar bar(!g.quiet && lm.mesh.numFaces() > 20000);
-  const Segmentation seg = segment(lm.mesh, params, [&](const char* s, double f) { bar.update(s, f); });
+  const Segmentation seg = segment(lm.mesh, params, [&](std::string_view s, double f) { return bar.update(s, f); });
   bar.finish();
 
   // Compose every output in memory first; each is then written atomically.
@@ -79,7 +80,7 @@ int runSegment() {
     std::copy(c.begin(), c.end(), rgb.begin() + 3 * f);
   }
   nlohmann::ordered_json j;
-  j["cadseg_version"] = CADSEG_VERSION;
+  j["cadseg_version"] = version();
   j["input"] = {{"file", fs::path(g.in.path).filename().string()},
                 {"format", lm.format},
                 {"triangles", info.triangles},
@@ -90,7 +91,7 @@ int runSegment() {
                 {"components", info.components},
                 {"total_area", info.total_area},
                 {"bbox", {{"min", vec(info.box.min)}, {"max", vec(info.box.max)}}}};
-  j["parameters"] = paramsToJson(params);
+  j["parameters"] = paramsJson(params);
   const PipelineStats& st = seg.stats;
   std::map<std::string, size_t> per_type;
   for (const Region& r : seg.regions) per_type[toString(r.type)]++;
