@@ -128,8 +128,10 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
     return segmentSparse(sub, sub_adj, std::vector<uint8_t>(sub.numFaces(), 0), params.sparse).region_of_face;
   };
   // Typing runs its independent per-region fits on TBB.
+  TypingParams tp = params.typing;
+  tp.monitor = pm;
   arena.execute([&] {
-    typeAndMergeRegions(s, adj, metrics, rof, regions, params.typing, resegment, &out.stats.typing_passes);
+    typeAndMergeRegions(s, adj, metrics, rof, regions, tp, resegment, &out.stats.typing_passes);
   });
   out.stats.T_typing = seconds(t0);
 

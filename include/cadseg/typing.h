@@ -17,6 +17,10 @@
 #include "cadseg/segmentation.h"
 
 namespace cadseg {
+class ProgressMonitor;  // cadseg/progress.h
+}
+
+namespace cadseg {
 
 struct TypingParams {
   // A primitive fits a region when the RMS distance of the region's vertices
@@ -138,6 +142,7 @@ struct TypingParams {
   // this (radians) are coincident (touching bodies of an assembly). Float
   // noise of atan2, not a tuning knob.
   double coincident_rad = 1e-9;
+  ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
 
 // Re-segments one freeform region on its own with paper §4 (every face

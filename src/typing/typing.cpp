@@ -4,7 +4,9 @@
 #include "cadseg/typing.h"
 
 #include <chrono>
+#include <iterator>
 
+#include "cadseg/progress.h"
 #include "typing/passes.h"
 
 namespace cadseg {
@@ -42,8 +44,11 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics&
       // Merged regions refitted, all numbered by first face (refit.cpp).
       {"refit", true, refitAndRenumber},
   };
-  // A cancel check between passes goes at the top of this loop.
-  for (const Pass& pass : passes) {
+  // Progress (and a cancel check) between passes: the share is the passes done.
+  const size_t n = std::size(passes);
+  for (size_t i = 0; i < n; ++i) {
+    const Pass& pass = passes[i];
+    if (p.monitor) p.monitor->at("typing", double(i) / double(n));
     if (!pass.on) continue;
     const auto t0 = std::chrono::steady_clock::now();
     pass.run(cx, st);
