@@ -22,3 +22,10 @@ if(CADSEG_SANITIZE)
   target_compile_definitions(cadseg_tests PRIVATE CADSEG_SANITIZED=1)  # timing bars do not apply
 endif()
 gtest_discover_tests(cadseg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Issue 13: no file under src/, apps/, include/ over 400 lines, no function over 120.
+find_program(CADSEG_PYTHON3 python3)
+if(CADSEG_PYTHON3)
+  add_test(NAME Layout.FileAndFunctionSizes
+           COMMAND ${CADSEG_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layout.py --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME Layout.CheckerSelfTest COMMAND ${CADSEG_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layout.py --self-test)
+endif()
