@@ -1,18 +1,11 @@
 // STEP -> labelled triangle mesh with Open CASCADE (issue 7; data/README.md
 // "How the ground truth was made"). Not part of the paper: this makes the
 // ground truth the paper's evaluation needs from any user's own parts.
-#include "mesh/union_find.h"
-#include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
-#include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
-#include <GProp_GProps.hxx>
-#include <GeomLib_IsPlanarSurface.hxx>
-#include <Geom_RectangularTrimmedSurface.hxx>
-#include <Geom_Surface.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IMeshTools_Parameters.hxx>
 #include <Interface_Static.hxx>
@@ -29,53 +22,27 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
-#include <gp_Cone.hxx>
-#include <gp_Cylinder.hxx>
-#include <gp_Pln.hxx>
-#include <gp_Sphere.hxx>
-#include <gp_Torus.hxx>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
-#include <numeric>
 
 #include "cadseg/error.h"
 #include "cadseg/step.h"
+#include "face_surface.h"
+#include "mesh/union_find.h"
 
 namespace cadseg {
 namespace {
 
-constexpr double kRelTol = 1e-6;  // lengths: fraction of the bbox diagonal
-constexpr double kAngTol = 1e-6;  // radians
-constexpr int kGrid = 15;         // (u,v) grid confirming a flat freeform face
-
-Vec3 toVec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
-Vec3 toVec(const gp_Pnt& p) { return toVec(p.XYZ()); }
-Vec3 toVec(const gp_Dir& d) { return toVec(d.XYZ()); }
+using step_detail::FaceInfo;
 
 // OCCT writes progress and transfer reports to the default messenger's
 // console printer; the library must stay silent.
 void silenceOcct() {
   static std::once_flag once;
   std::call_once(once, [] { Message::DefaultMessenger()->ChangePrinters().Clear(); });
-}
-
-const char* occtTypeName(GeomAbs_SurfaceType t) {
-  switch (t) {
-    case GeomAbs_Plane: return "GeomAbs_Plane";
-    case GeomAbs_Cylinder: return "GeomAbs_Cylinder";
-    case GeomAbs_Cone: return "GeomAbs_Cone";
-    case GeomAbs_Sphere: return "GeomAbs_Sphere";
-    case GeomAbs_Torus: return "GeomAbs_Torus";
-    case GeomAbs_BezierSurface: return "GeomAbs_BezierSurface";
-    case GeomAbs_BSplineSurface: return "GeomAbs_BSplineSurface";
-    case GeomAbs_SurfaceOfRevolution: return "GeomAbs_SurfaceOfRevolution";
-    case GeomAbs_SurfaceOfExtrusion: return "GeomAbs_SurfaceOfExtrusion";
-    case GeomAbs_OffsetSurface: return "GeomAbs_OffsetSurface";
-    default: return "GeomAbs_OtherSurface";
-  }
 }
 
 std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
@@ -100,180 +67,9 @@ int countFaces(const TopoDS_Shape& s) {
   return m.Extent();
 }
 
-struct FaceInfo {
-  SurfaceType type = SurfaceType::Freeform;
-  std::string occt_type;
-  bool recognized = false;
-  Primitive prim;
-  double brep_area = 0;
-  double mesh_area = 0;
-  uint64_t triangles = 0;
-};
-
-// Outward unit normal of the face at (u,v), or false where the surface is
-// singular there.
-bool outwardNormal(const Handle(Geom_Surface)& s, bool reversed, double u, double v, gp_Vec& n) {
-  gp_Pnt p;
-  gp_Vec du, dv;
-  s->D1(u, v, p, du, dv);
-  n = du.Crossed(dv);
-  const double m = n.Magnitude();
-  if (!(m > 1e-12 * du.Magnitude() * dv.Magnitude()) || m <= 0) return false;
-  n /= m;
-  if (reversed) n.Reverse();
-  return true;
-}
-
-// A non-analytic face that is exactly flat: GeomLib_IsPlanarSurface on the
-// surface restricted to the face's (u,v) box, confirmed on a grid. Fills the
-// plane (outward normal, d).
-bool recognizePlane(const TopoDS_Face& face, double tol, Primitive& prim) {
-  Handle(Geom_Surface) s = BRep_Tool::Surface(face);
-  if (s.IsNull()) return false;
-  double u0, u1, v0, v1;
-  BRepTools::UVBounds(face, u0, u1, v0, v1);
-  if (!(u1 > u0) || !(v1 > v0) || !std::isfinite(u1 - u0) || !std::isfinite(v1 - v0)) return false;
-  Handle(Geom_Surface) trimmed;
-  try {
-    trimmed = new Geom_RectangularTrimmedSurface(s, u0, u1, v0, v1);
-  } catch (const Standard_Failure&) {
-    trimmed = s;
-  }
-  GeomLib_IsPlanarSurface check(trimmed, tol);
-  if (!check.IsPlanar()) return false;
-  const gp_Pln pln = check.Plan();
-  const gp_Dir pn = pln.Axis().Direction();
-  const bool reversed = face.Orientation() == TopAbs_REVERSED;
-  double orient = 0;  // sign of the outward normal along pn
-  for (int i = 0; i < kGrid; ++i) {
-    for (int j = 0; j < kGrid; ++j) {
-      const double u = u0 + (u1 - u0) * i / (kGrid - 1), v = v0 + (v1 - v0) * j / (kGrid - 1);
-      const gp_Pnt p = s->Value(u, v);
-      if (pln.Distance(p) > tol) return false;
-      gp_Vec n;
-      if (!outwardNormal(s, reversed, u, v, n)) continue;
-      const double c = n.Dot(gp_Vec(pn));
-      if (std::acos(std::min(1.0, std::abs(c))) > kAngTol) return false;
-      if (orient == 0) orient = c > 0 ? 1 : -1;
-      else if ((c > 0 ? 1 : -1) != orient) return false;  // folded over itself
-    }
-  }
-  if (orient == 0) return false;
-  Vec3 n = toVec(pn) * orient;
-  prim.type = SurfaceType::Plane;
-  prim.axis = n;
-  prim.offset = dot(n, toVec(pln.Location()));
-  return true;
-}
-
-FaceInfo describeFace(const TopoDS_Face& face, double diag) {
-  FaceInfo fi;
-  BRepAdaptor_Surface ad(face, Standard_False);
-  const GeomAbs_SurfaceType t = ad.GetType();
-  fi.occt_type = occtTypeName(t);
-  const bool reversed = face.Orientation() == TopAbs_REVERSED;
-  Primitive& p = fi.prim;
-  switch (t) {
-    case GeomAbs_Plane: {
-      const gp_Pln pln = ad.Plane();
-      gp_Dir n = pln.Axis().Direction();
-      // The surface normal is XDir x YDir: against the axis in a left-handed frame.
-      if (!pln.Position().Direct()) n.Reverse();
-      if (reversed) n.Reverse();
-      p.type = SurfaceType::Plane;
-      p.axis = toVec(n);
-      p.offset = dot(p.axis, toVec(pln.Location()));
-      break;
-    }
-    case GeomAbs_Cylinder: {
-      const gp_Cylinder c = ad.Cylinder();
-      p.type = SurfaceType::Cylinder;
-      p.point = toVec(c.Location());
-      p.axis = toVec(c.Axis().Direction());
-      p.radius = c.Radius();
-      break;
-    }
-    case GeomAbs_Cone: {
-      const gp_Cone k = ad.Cone();
-      p.type = SurfaceType::Cone;
-      p.point = toVec(k.Apex());
-      p.axis = toVec(k.Axis().Direction());
-      p.angle = std::abs(k.SemiAngle());
-      double u0, u1, v0, v1;
-      BRepTools::UVBounds(face, u0, u1, v0, v1);
-      const Vec3 mid = toVec(ad.Value(0.5 * (u0 + u1), 0.5 * (v0 + v1)));
-      if (dot(mid - p.point, p.axis) < 0) p.axis = -p.axis;  // axis from the apex into the face
-      break;
-    }
-    case GeomAbs_Sphere: {
-      const gp_Sphere s = ad.Sphere();
-      p.type = SurfaceType::Sphere;
-      p.point = toVec(s.Location());
-      p.radius = s.Radius();
-      break;
-    }
-    case GeomAbs_Torus: {
-      const gp_Torus tor = ad.Torus();
-      p.type = SurfaceType::Torus;
-      p.point = toVec(tor.Location());
-      p.axis = toVec(tor.Axis().Direction());
-      p.radius = tor.MajorRadius();
-      p.radius2 = tor.MinorRadius();
-      break;
-    }
-    default:
-      p.type = SurfaceType::Freeform;
-      try {
-        if (recognizePlane(face, kRelTol * diag, p)) fi.recognized = true;
-      } catch (const Standard_Failure&) {
-        p = Primitive{};
-      }
-      break;
-  }
-  fi.type = p.type;
-  GProp_GProps props;
-  BRepGProp::SurfaceProperties(face, props);
-  fi.brep_area = props.Mass();
-  return fi;
-}
-
-double axisAngle(const Vec3& a, const Vec3& b) {  // lines: sign ignored
-  const double t = angleBetween(a, b);
-  return std::min(t, M_PI - t);
-}
-double lineDistance(const Vec3& p, const Vec3& q, const Vec3& dir) { return norm(cross(q - p, normalized(dir))); }
-
-// Two faces on the same analytic surface (lengths within tol, angles within kAngTol).
-bool sameSurface(const Primitive& a, const Primitive& b, double tol) {
-  if (a.type != b.type) return false;
-  switch (a.type) {
-    case SurfaceType::Plane:
-      return angleBetween(a.axis, b.axis) <= kAngTol && std::abs(a.offset - b.offset) <= tol;
-    case SurfaceType::Cylinder:
-      return axisAngle(a.axis, b.axis) <= kAngTol && std::abs(a.radius - b.radius) <= tol &&
-             lineDistance(a.point, b.point, a.axis) <= tol;
-    case SurfaceType::Cone:
-      return angleBetween(a.axis, b.axis) <= kAngTol && std::abs(a.angle - b.angle) <= kAngTol &&
-             norm(a.point - b.point) <= tol;
-    case SurfaceType::Sphere:
-      return norm(a.point - b.point) <= tol && std::abs(a.radius - b.radius) <= tol;
-    case SurfaceType::Torus:
-      return axisAngle(a.axis, b.axis) <= kAngTol && norm(a.point - b.point) <= tol &&
-             std::abs(a.radius - b.radius) <= tol && std::abs(a.radius2 - b.radius2) <= tol;
-    case SurfaceType::Freeform: return false;  // never merged
-  }
-  return false;
-}
-
-
-TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellateParams& params, TessellateResult r) {
-  TopTools_IndexedMapOfShape faceMap, solidMap;
-  TopExp::MapShapes(shape, TopAbs_FACE, faceMap);
-  TopExp::MapShapes(shape, TopAbs_SOLID, solidMap);
-  const int nf = faceMap.Extent();
-  r.brep_faces = uint32_t(nf);
-  r.solids = uint32_t(solidMap.Extent());
-
+// Bounding box, deflections and OCCT's mesher on the whole shape; fills the
+// bbox, diagonal, deflection and status fields of r.
+void meshShape(const TopoDS_Shape& shape, const TessellateParams& params, TessellateResult& r) {
   Bnd_Box box;
   BRepBndLib::AddOptimal(shape, box, Standard_False, Standard_False);
   if (box.IsVoid()) throw Error("the shape in '" + r.source + "' has no extent; nothing to mesh");
@@ -298,13 +94,17 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
   mp.InParallel = params.in_parallel ? Standard_True : Standard_False;
   BRepMesh_IncrementalMesh mesher(shape, mp);
   r.status_flags = mesher.GetStatusFlags();
+}
 
-  const double tol = kRelTol * r.diagonal;
+// The face's surface facts and its triangles (float32 positions, as the STL
+// holds them; zero-area triangles skipped), appended to r.mesh / r.brep_face.
+std::vector<FaceInfo> collectTriangles(const TopTools_IndexedMapOfShape& faceMap, TessellateResult& r) {
+  const int nf = faceMap.Extent();
   std::vector<FaceInfo> info(nf);
   for (int i = 0; i < nf; ++i) {
     const TopoDS_Face& face = TopoDS::Face(faceMap(i + 1));
     try {
-      info[i] = describeFace(face, r.diagonal);
+      info[i] = step_detail::describeFace(face, r.diagonal);
     } catch (const Standard_Failure&) {
       info[i] = FaceInfo{};  // no usable surface: freeform, never merged
       info[i].occt_type = "GeomAbs_OtherSurface";
@@ -344,9 +144,12 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
       ++info[i].triangles;
     }
   }
+  return info;
+}
 
-  // Merge adjacent faces on the same analytic surface.
-  UnionFind uf(nf);
+// Unites adjacent faces on the same analytic surface (within tol).
+void mergeFaces(const TopoDS_Shape& shape, const TopTools_IndexedMapOfShape& faceMap,
+                const std::vector<FaceInfo>& info, double tol, UnionFind& uf) {
   TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
   TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
   for (int e = 1; e <= edgeFaces.Extent(); ++e) {
@@ -357,11 +160,15 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
     }
     for (size_t a = 0; a < ids.size(); ++a)
       for (size_t b = a + 1; b < ids.size(); ++b)
-        if (ids[a] != ids[b] && sameSurface(info[ids[a]].prim, info[ids[b]].prim, tol))
+        if (ids[a] != ids[b] && step_detail::sameSurface(info[ids[a]].prim, info[ids[b]].prim, tol))
           uf.unite(uint32_t(ids[a]), uint32_t(ids[b]));
   }
+}
 
-  // Segments numbered by first triangle (faces are in order, so by first face).
+// Segments numbered by first triangle (faces are in order, so by first
+// face); per-triangle segment and type; faces whose mesh area is off.
+void numberSegments(const std::vector<FaceInfo>& info, UnionFind& uf, TessellateResult& r) {
+  const int nf = int(info.size());
   std::vector<int64_t> segOfRoot(nf, -1);
   double totalBrepArea = 0;
   for (const FaceInfo& fi : info) totalBrepArea += fi.brep_area;
@@ -399,9 +206,11 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
     r.segment[t] = uint32_t(segOfRoot[uf.find(f)]);
     r.type[t] = info[f].type;
   }
+}
 
-  // A cylinder's axis point is the foot of the segment's area centroid on
-  // the axis (the stored location is arbitrary along the axis).
+// A cylinder's axis point is the foot of the segment's area centroid on
+// the axis (the stored location is arbitrary along the axis).
+void placeCylinderAxes(TessellateResult& r) {
   std::vector<Vec3> moment(r.segments.size());
   std::vector<double> segArea(r.segments.size(), 0.0);
   for (size_t t = 0; t < r.segment.size(); ++t) {
@@ -418,6 +227,21 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
     const Vec3 centroid = moment[s] / segArea[s];
     p.point = p.point + p.axis * dot(centroid - p.point, p.axis);
   }
+}
+
+TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellateParams& params, TessellateResult r) {
+  TopTools_IndexedMapOfShape faceMap, solidMap;
+  TopExp::MapShapes(shape, TopAbs_FACE, faceMap);
+  TopExp::MapShapes(shape, TopAbs_SOLID, solidMap);
+  const int nf = faceMap.Extent();
+  r.brep_faces = uint32_t(nf);
+  r.solids = uint32_t(solidMap.Extent());
+  meshShape(shape, params, r);
+  const std::vector<FaceInfo> info = collectTriangles(faceMap, r);
+  UnionFind uf(nf);
+  mergeFaces(shape, faceMap, info, step_detail::kRelTol * r.diagonal, uf);
+  numberSegments(info, uf, r);
+  placeCylinderAxes(r);
   return r;
 }
 
