@@ -92,21 +92,25 @@ class Source {
   TextCursor text_;
 };
 
-}  // namespace
+struct Header {
+  Format fmt = Format::Ascii;
+  std::vector<Element> elems;
+  size_t data_pos = 0;  // first byte after the 'end_header' line
+};
 
-ReadResult readPly(std::string_view d, const std::string& name, const ReadOptions& opt) {
+// The header's format, elements and properties; throws on anything else.
+Header parseHeader(std::string_view d, const std::string& name) {
   if (d.empty()) throw Error(name + ": empty file; expected a PLY mesh");
   auto fail = [&](const std::string& what) { throw Error(name + ": PLY header: " + what + "; repair or re-export the file"); };
   const size_t he = d.find("end_header");
   if (d.substr(0, 3) != "ply" || he == std::string_view::npos) fail("missing 'ply' magic or 'end_header'");
-  size_t data_pos = d.find('\n', he);
-  if (data_pos == std::string_view::npos) fail("no data after 'end_header'");
-  ++data_pos;
+  Header h;
+  h.data_pos = d.find('\n', he);
+  if (h.data_pos == std::string_view::npos) fail("no data after 'end_header'");
+  ++h.data_pos;
   TextCursor hc(d.substr(0, he));
   hc.restOfLine();  // "ply"
-  Format fmt = Format::Ascii;
   bool have_format = false;
-  std::vector<Element> elems;
   while (!hc.atEnd()) {
     std::string_view line = hc.restOfLine();
     TextCursor lc(line);
@@ -114,18 +118,18 @@ ReadResult readPly(std::string_view d, const std::string& name, const ReadOption
     if (kw.empty() || kw == "comment" || kw == "obj_info") continue;
     if (kw == "format") {
       std::string_view f = lc.next();
-      if (f == "ascii") fmt = Format::Ascii;
-      else if (f == "binary_little_endian") fmt = Format::LE;
-      else if (f == "binary_big_endian") fmt = Format::BE;
+      if (f == "ascii") h.fmt = Format::Ascii;
+      else if (f == "binary_little_endian") h.fmt = Format::LE;
+      else if (f == "binary_big_endian") h.fmt = Format::BE;
       else fail("unknown format '" + std::string(f) + "'");
       have_format = true;
     } else if (kw == "element") {
       Element e;
       e.name = std::string(lc.next());
       if (!parseInt(lc.next(), e.count)) fail("bad element count for '" + e.name + "'");
-      elems.push_back(std::move(e));
+      h.elems.push_back(std::move(e));
     } else if (kw == "property") {
-      if (elems.empty()) fail("property before any element");
+      if (h.elems.empty()) fail("property before any element");
       Property p;
       std::string_view t = lc.next();
       if (t == "list") {
@@ -140,14 +144,22 @@ ReadResult readPly(std::string_view d, const std::string& name, const ReadOption
         if (p.type == PType::Bad) fail("unknown property type '" + std::string(t) + "'");
       }
       p.name = std::string(lc.next());
-      elems.back().props.push_back(std::move(p));
+      h.elems.back().props.push_back(std::move(p));
     } else {
       fail("unknown keyword '" + std::string(kw.substr(0, 40)) + "'");
     }
   }
   if (!have_format) fail("missing 'format' line");
+  return h;
+}
 
-  Source src(d, data_pos, fmt, name);
+}  // namespace
+
+ReadResult readPly(std::string_view d, const std::string& name, const ReadOptions& opt) {
+  const Header h = parseHeader(d, name);
+  const Format fmt = h.fmt;
+  const std::vector<Element>& elems = h.elems;
+  Source src(d, h.data_pos, fmt, name);
   ReadResult r;
   r.format = MeshFormat::Ply;
   bool have_vertices = false;
