@@ -9,6 +9,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/dense.h"
+#include "cadseg/face_metrics.h"
 
 using namespace cadseg;
 
@@ -34,6 +35,7 @@ Mesh makeTorus(int nu, int nv) {
 struct Fixture {
   Mesh mesh = makeTorus(1000, 100);  // 200,000 faces
   Adjacency adj = buildAdjacency(mesh);
+  FaceMetrics fm = faceMetrics(mesh);  // built once, as the pipeline does
   std::vector<uint32_t> faces;
   std::vector<int32_t> group;
   std::vector<double> H;
@@ -42,8 +44,8 @@ struct Fixture {
   Fixture() {
     for (uint32_t f = 0; f < mesh.numFaces(); ++f) faces.push_back(f);
     group.assign(mesh.numFaces(), 0);
-    H = meanCurvature(mesh, adj, faces, group);
-    P = faceCentroids(mesh);
+    H = meanCurvature(mesh, adj, fm, faces, group);
+    P = fm.centroid;
     l_m = bounds(mesh).longestEdge();
   }
 };
@@ -57,7 +59,7 @@ void BM_Curvature(benchmark::State& state) {
   const Fixture& fx = fixture();
   CurvatureParams cp;
   cp.threads = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(meanCurvature(fx.mesh, fx.adj, fx.faces, fx.group, cp));
+  for (auto _ : state) benchmark::DoNotOptimize(meanCurvature(fx.mesh, fx.adj, fx.fm, fx.faces, fx.group, cp));
   state.SetItemsProcessed(state.iterations() * fx.faces.size());
 }
 
@@ -78,7 +80,7 @@ void BM_MeanShift(benchmark::State& state) {
 void BM_SegmentDense(benchmark::State& state) {
   const Fixture& fx = fixture();
   const std::vector<uint8_t> dense(fx.mesh.numFaces(), 1);
-  for (auto _ : state) benchmark::DoNotOptimize(segmentDense(fx.mesh, fx.adj, dense));
+  for (auto _ : state) benchmark::DoNotOptimize(segmentDense(fx.mesh, fx.adj, fx.fm, dense));
   state.SetItemsProcessed(state.iterations() * fx.faces.size());
 }
 

@@ -54,7 +54,6 @@ int main(int argc, char** argv) {
     else if (a == "--split-mask") split_mask = true;
     else if (a == "--merge") mp.merge_curvature = next();
     else if (a == "--crease") mp.crease_angle_deg = next();
-    else if (a == "--rel-bw") mp.relative_bandwidth = next();
     else folders.push_back(a);
   }
   if (folders.empty())
@@ -112,7 +111,7 @@ int main(int argc, char** argv) {
       for (size_t f = 0; f < gid.size(); ++f)
         gt_mask[f] = gtype[f] == "sphere" || gtype[f] == "torus" || gtype[f] == "freeform";
       const auto t0 = std::chrono::steady_clock::now();
-      DenseResult r = segmentDense(scaled, adj, dense, cp, mp);
+      DenseResult r = segmentDense(scaled, adj, faceMetrics(scaled), dense, cp, mp);
       if (groups_only) {
         std::vector<int32_t> key(dense.begin(), dense.end());
         for (auto& k : key) k = k ? 0 : -1;

@@ -69,6 +69,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
 
   Normalization nz;
   const Mesh s = normalized(mesh, &nz);
+  const FaceMetrics fm = faceMetrics(s);
   const Adjacency adj = buildAdjacency(s);
 
   // §3: sparse / dense.
@@ -102,7 +103,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   CurvatureParams cp = params.curvature;
   MeanShiftParams mp = params.meanshift;
   if (params.threads) cp.threads = mp.threads = params.threads;
-  const DenseResult dense = segmentDense(s, adj, rest, cp, mp);
+  const DenseResult dense = segmentDense(s, adj, fm, rest, cp, mp);
   out.stats.T_u = dense.seconds_curvature;
   out.stats.T_m = dense.seconds_meanshift;
   out.stats.r_d = dense.groups;

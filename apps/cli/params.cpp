@@ -92,13 +92,13 @@ void visitParams(P& p, V&& v) {
   v("sparse", "fit_abs_tol", nullptr, p.sparse.fit_abs_tol, "cadseg §4: on-surface tolerance, absolute (scaled mesh)");
   v("sparse", "fit_rel_tol", nullptr, p.sparse.fit_rel_tol, "cadseg §4: on-surface tolerance relative to the face or patch size");
   v("curvature", "lift_centroid", nullptr, p.curvature.lift_centroid, "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
+  v("curvature", "max_lift", nullptr, p.curvature.max_lift, "cadseg §5.1: largest centroid lift, fraction of the sphere radius r");
   v("meanshift", "max_seeds", nullptr, p.meanshift.max_seeds, "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
   v("meanshift", "seed_cell", nullptr, p.meanshift.seed_cell, "cadseg §5.2: bin size in bandwidths");
   v("meanshift", "merge_curvature", nullptr, p.meanshift.merge_curvature, "cadseg §5: touching regions whose mean H differ by at most this × h_c merge");
   v("meanshift", "crease_angle_deg", nullptr, p.meanshift.crease_angle_deg, "cadseg §5: dense groups do not connect across creases sharper than this (degrees)");
   v("meanshift", "neck_erosion", nullptr, p.meanshift.neck_erosion, "cadseg §5: regions are cut at necks this many faces wide");
   v("meanshift", "neck_min_core", nullptr, p.meanshift.neck_min_core, "cadseg §5: faces a region core needs to survive a neck cut");
-  v("meanshift", "relative_bandwidth", nullptr, p.meanshift.relative_bandwidth, "cadseg §5.2: relative curvature bandwidth (0 = the paper's h_c)");
   // typing
   v("typing", "fit_abs_tol", "--fit-abs-tol", p.typing.fit_abs_tol, "typing: absolute RMS tolerance of a primitive fit (scaled mesh)");
   v("typing", "fit_rel_tol", "--fit-rel-tol", p.typing.fit_rel_tol, "typing: RMS tolerance relative to the region's size");

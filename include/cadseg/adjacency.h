@@ -56,6 +56,33 @@ Adjacency buildAdjacency(const Mesh& mesh);
 uint32_t labelComponents(const Mesh& mesh, const Adjacency& adj,
                          const std::vector<int32_t>& key, std::vector<int32_t>& label);
 
+// The same traversal for any rule: faces f with in(f) are seeds (in face
+// order); a neighbour g joins f's component when in(g) and connect(f, g).
+// nf: the mesh's face count. Labels numbered by first face; returns the count.
+template <class In, class Connect>
+uint32_t labelComponentsIf(size_t nf, const Adjacency& adj, In in, Connect connect, std::vector<int32_t>& label) {
+  label.assign(nf, -1);
+  uint32_t count = 0;
+  std::vector<uint32_t> stack;
+  for (uint32_t s = 0; s < nf; ++s) {
+    if (label[s] >= 0 || !in(s)) continue;
+    const int32_t id = static_cast<int32_t>(count++);
+    label[s] = id;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const uint32_t f = stack.back();
+      stack.pop_back();
+      adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+        if (label[g] < 0 && in(g) && connect(f, g)) {
+          label[g] = id;
+          stack.push_back(g);
+        }
+      });
+    }
+  }
+  return count;
+}
+
 // Facts `cadseg info` reports (counts follow the conventions of adjacency.h).
 struct MeshInfo {
   size_t triangles = 0;

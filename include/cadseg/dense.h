@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 
 namespace cadseg {
@@ -29,6 +30,10 @@ struct CurvatureParams {
   // H low (−5.6 % on a sphere at β_r = 1.25, edge 0.1 R); lift_centroid
   // evaluates a second time at the centroid lifted by ⅛ H₀ · mean |v_i − P|².
   bool lift_centroid = true;
+  // Largest lift |δ|, as a fraction of r (keeps faces on a crease, where
+  // H₀ is large, from being evaluated far off the surface). Unitless,
+  // default 0.1, range [0, 1); also widens the BVH query to r (1 + max_lift).
+  double max_lift = 0.1;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 
@@ -63,12 +68,6 @@ struct MeanShiftParams {
   // neck_min_core faces remain (src/dense/merge.cpp). 0 = off.
   int neck_erosion = 1;
   size_t neck_min_core = 10;
-  // Experimental (segmentDense only): h_c capped at relative_bandwidth ·
-  // median |c| of the group, so a small group (where β_c / l_m is wider than
-  // the curvatures) still separates a sphere from a cylinder of the same
-  // radius. Off: measured worse on real/ and synth/ (0.3: 0.59 / 0.81
-  // pooled best IoU against 0.69 / 0.89 off). 0 = off.
-  double relative_bandwidth = 0;
   int threads = 0;           // 0 = all cores; results identical for any count
 };
 
@@ -90,7 +89,12 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
 // group: per face of the mesh, its connected dense group (for l_r), or -1
 // (such faces use the mean side length of `faces`). adj is used by
 // PaperSphere only (edge pseudo-normals); Exact accepts an empty one.
+// fm: faceMetrics(scaled) (normals, centroids, edge lengths are read from it).
 // Throws cadseg::Error on bad sizes, ids or parameters.
+std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& fm,
+                                  const std::vector<uint32_t>& faces, const std::vector<int32_t>& group,
+                                  const CurvatureParams& params = {});
+// The same, building faceMetrics(scaled) itself (tests, benchmarks).
 std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
                                   const std::vector<int32_t>& group, const CurvatureParams& params = {});
 
@@ -108,6 +112,12 @@ struct DenseResult {
 // below crease_angle_deg; per group curvature (§5.1), mean shift (§5.2),
 // connectivity split, then the merge and neck split beyond the paper.
 // Regions numbered by first face. Same output for any thread count.
+// fm: faceMetrics(scaled), built once by the pipeline (normals for the
+// crease test, centroids for P, areas for the merge).
+DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& fm,
+                         const std::vector<uint8_t>& dense, const CurvatureParams& cparams = {},
+                         const MeanShiftParams& mparams = {});
+// The same, building faceMetrics(scaled) itself (tests, benchmarks).
 DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
                          const CurvatureParams& cparams = {}, const MeanShiftParams& mparams = {});
 

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "cadseg/dense.h"
@@ -40,8 +41,6 @@ namespace cadseg {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Largest centroid lift, as a fraction of r (keeps crease faces sane).
-constexpr double kMaxLift = 0.1;
 
 enum class Kind : uint8_t { Vertex, Entry, Exit };
 
@@ -126,101 +125,130 @@ double clippedSolidAngle(const Vec3& A, const Vec3& B, const Vec3& C, const Vec3
 
 }  // namespace dense
 
-std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
-                                  const std::vector<int32_t>& group, const CurvatureParams& params) {
-  const size_t F = scaled.numFaces();
-  if (group.size() != F) throw Error("meanCurvature: group must have one entry per face of the mesh");
-  if (!(params.beta_r > 0) || !std::isfinite(params.beta_r))
-    throw Error("meanCurvature: beta_r must be a positive finite number (paper: 1.0 to 2.0)");
-  for (uint32_t f : faces)
-    if (f >= F) throw Error("meanCurvature: face id out of range");
+namespace {
 
-  // l_r per group: mean side length over the group's faces (each side of
-  // each face once; interior edges thus count twice, like boundary-free sums).
+// l_r per group: mean side length over the group's faces (each side of
+// each face once; interior edges thus count twice, like boundary-free sums);
+// faces outside every group use the mean side length of the faces asked for.
+struct LengthScales {
+  std::vector<double> sum;
+  std::vector<size_t> count;
+  double fallback = 0;
+  double of(int32_t g) const { return (g >= 0 && count[g]) ? sum[g] / count[g] : fallback; }
+};
+
+LengthScales lengthScales(const FaceMetrics& fm, const std::vector<uint32_t>& faces,
+                          const std::vector<int32_t>& group) {
   int32_t ng = 0;
   for (int32_t g : group) ng = std::max(ng, g + 1);
-  std::vector<double> len_sum(ng, 0.0);
-  std::vector<size_t> len_cnt(ng, 0);
-  for (size_t f = 0; f < F; ++f) {
+  LengthScales ls;
+  ls.sum.assign(ng, 0.0);
+  ls.count.assign(ng, 0);
+  for (size_t f = 0; f < group.size(); ++f) {
     const int32_t g = group[f];
     if (g < 0) continue;
-    for (int c = 0; c < 3; ++c) len_sum[g] += norm(scaled.corner(f, (c + 1) % 3) - scaled.corner(f, c));
-    len_cnt[g] += 3;
+    for (int c = 0; c < 3; ++c) ls.sum[g] += std::sqrt(fm.edge2[f][c]);
+    ls.count[g] += 3;
   }
-  // Faces outside every group use the mean side length of the faces asked for.
   double all_sum = 0;
   size_t all_cnt = 0;
   for (uint32_t f : faces)
-    for (int c = 0; c < 3; ++c, ++all_cnt) all_sum += norm(scaled.corner(f, (c + 1) % 3) - scaled.corner(f, c));
-  const double l_default = all_cnt ? all_sum / all_cnt : 0.0;
+    for (int c = 0; c < 3; ++c, ++all_cnt) all_sum += std::sqrt(fm.edge2[f][c]);
+  ls.fallback = all_cnt ? all_sum / all_cnt : 0.0;
+  return ls;
+}
 
+// Ω of the mesh clipped to the ball (Q, r), over the candidate triangles
+// `local`; `skip` (its own face, whose plane holds Q) is left out.
+double clippedOmega(const Mesh& scaled, const std::vector<Vec3>& normal, const std::vector<uint32_t>& local,
+                    const Vec3& Q, double r, uint32_t skip) {
+  double omega = 0;
+  for (uint32_t t : local) {
+    // Zero-area faces have no normal.
+    if (t == skip || normal[t] == Vec3{}) continue;
+    omega += dense::clippedSolidAngle(scaled.corner(t, 0) - Q, scaled.corner(t, 1) - Q, scaled.corner(t, 2) - Q,
+                                      normal[t], r);
+  }
+  return omega;
+}
+
+// Exact H of face f (sphere radius r); `local` is scratch for the BVH query.
+double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBvh& bvh, uint32_t f, double r,
+              const CurvatureParams& params, std::vector<uint32_t>& local) {
+  const Vec3& P = fm.centroid[f];
+  const Vec3& nf = fm.normal[f];
+  // Query once with room for the lifted point (|δ| <= max_lift · r).
+  local.clear();
+  bvh.queryBall(P, r * (1 + params.max_lift), local);
+  // P lies in its own face's plane (flux 0).
+  double omega = clippedOmega(scaled, fm.normal, local, P, r, f);
+  if (params.lift_centroid && !(nf == Vec3{})) {
+    // Second pass at P' = P + δ n. A smooth surface of mean curvature H₀
+    // through the corners lies ½ H₀ · mean |v_i − P|² above the centroid,
+    // but the faceted surface around P is itself below the smooth one:
+    // averaged over a face its depth is ¾ of the centroid's (for a
+    // quadratic surface: mean |x|² over the face = ¼ of the corners'
+    // mean), so the centroid sits ¼ of that below the mesh's mean
+    // surface — δ = ⅛ H₀ · mean |v_i − P|² (measured: removes the bias
+    // on spheres, cylinders and tori at every β_r, tests/dense).
+    double m2 = 0;
+    for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
+    const double h0 = omega / (kPi * r);
+    const double lift = params.max_lift * r;
+    const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -lift, lift);
+    if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
+      const double om = clippedOmega(scaled, fm.normal, local, P + nf * delta, r, UINT32_MAX);
+      // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
+      omega = om + (delta < 0 ? -2.0 * kPi : 2.0 * kPi);
+    }
+  }
+  const double h = omega / (kPi * r);
+  return std::isfinite(h) ? h : 0.0;
+}
+
+}  // namespace
+
+std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& fm,
+                                  const std::vector<uint32_t>& faces, const std::vector<int32_t>& group,
+                                  const CurvatureParams& params) {
+  const size_t F = scaled.numFaces();
+  if (group.size() != F) throw Error("meanCurvature: group must have one entry per face of the mesh");
+  if (fm.size() != F) throw Error("meanCurvature: the face metrics must be those of the mesh (faceMetrics(scaled))");
+  if (!(params.beta_r > 0) || !std::isfinite(params.beta_r))
+    throw Error("meanCurvature: beta_r must be a positive finite number (paper: 1.0 to 2.0)");
+  if (!(params.max_lift >= 0 && params.max_lift < 1))
+    throw Error("meanCurvature: max_lift must be in [0, 1) (a fraction of the sphere radius; default 0.1)");
+  for (uint32_t f : faces)
+    if (f >= F) throw Error("meanCurvature: face id out of range");
+
+  const LengthScales ls = lengthScales(fm, faces, group);
   std::vector<double> H(faces.size(), 0.0);
   if (faces.empty()) return H;
   const dense::TriangleBvh bvh(scaled);
-  std::vector<Vec3> normal = faceNormals(scaled);
   const bool paper = params.method == CurvatureMethod::PaperSphere;
   if (paper && (params.refine_depth < 0 || params.refine_depth > 8))
     throw Error("meanCurvature: refine_depth must be between 0 and 8 (paper: 3)");
-  const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, normal) : dense::PseudoNormals{};
+  const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, fm.normal) : dense::PseudoNormals{};
 
   auto work = [&](const tbb::blocked_range<size_t>& range) {
     std::vector<uint32_t> local;
     local.reserve(256);
     for (size_t i = range.begin(); i < range.end(); ++i) {
       const uint32_t f = faces[i];
-      const int32_t g = group[f];
-      const double lr = (g >= 0 && len_cnt[g]) ? len_sum[g] / len_cnt[g] : l_default;
-      const double r = params.beta_r * lr;
+      const double r = params.beta_r * ls.of(group[f]);
       if (!(r > 0)) continue;
-      const Vec3 P = faceCentroid(scaled, f);
-      const Vec3& nf = normal[f];
-      if (paper) {
-        // Nearest-triangle inside test needs the triangles within reach of
-        // the sphere points: a ball of 2r around P.
-        local.clear();
-        bvh.queryBall(P, 2 * r, local);
-        const double om = dense::paperSphereOmega(scaled, normal, pn, local, P, r, params.refine_depth);
-        const double hp = om / (kPi * r);
-        H[i] = std::isfinite(hp) ? hp : 0.0;
+      if (!paper) {
+        H[i] = exactH(scaled, fm, bvh, f, r, params, local);
         continue;
       }
-      // Query once with room for the lifted point (|δ| <= kMaxLift · r).
+      // Nearest-triangle inside test needs the triangles within reach of
+      // the sphere points: a ball of 2r around P.
+      const Vec3& P = fm.centroid[f];
       local.clear();
-      bvh.queryBall(P, r * (1 + kMaxLift), local);
-      double omega = 0;
-      for (uint32_t t : local) {
-        // P lies in its own face's plane (flux 0); zero-area faces have no normal.
-        if (t == f || normal[t] == Vec3{}) continue;
-        omega += dense::clippedSolidAngle(scaled.corner(t, 0) - P, scaled.corner(t, 1) - P,
-                                          scaled.corner(t, 2) - P, normal[t], r);
-      }
-      if (params.lift_centroid && !(nf == Vec3{})) {
-        // Second pass at P' = P + δ n. A smooth surface of mean curvature H₀
-        // through the corners lies ½ H₀ · mean |v_i − P|² above the centroid,
-        // but the faceted surface around P is itself below the smooth one:
-        // averaged over a face its depth is ¾ of the centroid's (for a
-        // quadratic surface: mean |x|² over the face = ¼ of the corners'
-        // mean), so the centroid sits ¼ of that below the mesh's mean
-        // surface — δ = ⅛ H₀ · mean |v_i − P|² (measured: removes the bias
-        // on spheres, cylinders and tori at every β_r, tests/dense).
-        double m2 = 0;
-        for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
-        const double h0 = omega / (kPi * r);
-        const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -kMaxLift * r, kMaxLift * r);
-        if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
-          const Vec3 Q = P + nf * delta;
-          double om = 0;
-          for (uint32_t t : local) {
-            if (normal[t] == Vec3{}) continue;
-            om += dense::clippedSolidAngle(scaled.corner(t, 0) - Q, scaled.corner(t, 1) - Q,
-                                           scaled.corner(t, 2) - Q, normal[t], r);
-          }
-          // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
-          omega = om + (delta < 0 ? -2.0 * kPi : 2.0 * kPi);
-        }
-      }
-      const double h = omega / (kPi * r);
-      H[i] = std::isfinite(h) ? h : 0.0;
+      bvh.queryBall(P, 2 * r, local);
+      const double om = dense::paperSphereOmega(scaled, fm.normal, pn, local, P, r, params.refine_depth);
+      const double hp = om / (kPi * r);
+      H[i] = std::isfinite(hp) ? hp : 0.0;
     }
   };
   // Each face's value depends on nothing but the mesh: identical for any
@@ -229,6 +257,11 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   tbb::task_arena arena(threads);
   arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, faces.size(), 256), work); });
   return H;
+}
+
+std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, const std::vector<uint32_t>& faces,
+                                  const std::vector<int32_t>& group, const CurvatureParams& params) {
+  return meanCurvature(scaled, adj, faceMetrics(scaled), faces, group, params);
 }
 
 }  // namespace cadseg

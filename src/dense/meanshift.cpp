@@ -25,24 +25,16 @@
 
 namespace cadseg {
 
-MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
-                          const MeanShiftParams& params) {
-  if (P.size() != c.size()) throw Error("meanShift: positions and curvatures differ in length");
-  if (!(h_g > 0) || !(h_c > 0) || !std::isfinite(h_g) || !std::isfinite(h_c))
-    throw Error("meanShift: bandwidths h_g and h_c must be positive and finite (check beta_g, beta_c)");
-  if (!(params.tolerance > 0) || params.max_iterations < 1 || !(params.mode_merge >= 0))
-    throw Error("meanShift: tolerance must be > 0, max_iterations >= 1, mode_merge >= 0");
-  const size_t n = P.size();
-  MeanShiftResult res;
-  res.cluster.assign(n, -1);
-  if (n == 0) return res;
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(c[i]) || !std::isfinite(P[i].x) || !std::isfinite(P[i].y) || !std::isfinite(P[i].z))
-      throw Error("meanShift: non-finite input point");
+namespace {
 
-  // Seeds: every point, or (above the cap) the means of occupied bins.
+// Seeds: every point, or (above the cap) the means of occupied bins;
+// seed_of: per point, the seed whose mode it takes.
+std::vector<std::array<double, 4>> seedPoints(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g,
+                                              double h_c, const MeanShiftParams& params,
+                                              std::vector<uint32_t>& seed_of) {
+  const size_t n = P.size();
   std::vector<std::array<double, 4>> seeds;
-  std::vector<uint32_t> seed_of(n);
+  seed_of.resize(n);
   if (n <= std::max<size_t>(1, params.max_seeds)) {
     seeds.resize(n);
     for (size_t i = 0; i < n; ++i) { seeds[i] = {P[i].x, P[i].y, P[i].z, c[i]}; seed_of[i] = static_cast<uint32_t>(i); }
@@ -72,6 +64,28 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
       break;
     }
   }
+  return seeds;
+}
+
+}  // namespace
+
+MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
+                          const MeanShiftParams& params) {
+  if (P.size() != c.size()) throw Error("meanShift: positions and curvatures differ in length");
+  if (!(h_g > 0) || !(h_c > 0) || !std::isfinite(h_g) || !std::isfinite(h_c))
+    throw Error("meanShift: bandwidths h_g and h_c must be positive and finite (check beta_g, beta_c)");
+  if (!(params.tolerance > 0) || params.max_iterations < 1 || !(params.mode_merge >= 0))
+    throw Error("meanShift: tolerance must be > 0, max_iterations >= 1, mode_merge >= 0");
+  const size_t n = P.size();
+  MeanShiftResult res;
+  res.cluster.assign(n, -1);
+  if (n == 0) return res;
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(c[i]) || !std::isfinite(P[i].x) || !std::isfinite(P[i].y) || !std::isfinite(P[i].z))
+      throw Error("meanShift: non-finite input point");
+
+  std::vector<uint32_t> seed_of;
+  const std::vector<std::array<double, 4>> seeds = seedPoints(P, c, h_g, h_c, params, seed_of);
   res.seeds = seeds.size();
 
   const dense::WindowSumTree tree(P, c);

@@ -66,27 +66,9 @@ Adjacency buildAdjacency(const Mesh& mesh) {
 
 uint32_t labelComponents(const Mesh& mesh, const Adjacency& adj, const std::vector<int32_t>& key,
                          std::vector<int32_t>& label) {
-  const size_t nf = mesh.numFaces();
-  label.assign(nf, -1);
-  uint32_t count = 0;
-  std::vector<uint32_t> stack;
-  for (uint32_t s = 0; s < nf; ++s) {
-    if (label[s] >= 0 || key[s] < 0) continue;
-    const int32_t id = static_cast<int32_t>(count++);
-    label[s] = id;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const uint32_t f = stack.back();
-      stack.pop_back();
-      adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
-        if (label[g] < 0 && key[g] == key[f]) {
-          label[g] = id;
-          stack.push_back(g);
-        }
-      });
-    }
-  }
-  return count;
+  return labelComponentsIf(
+      mesh.numFaces(), adj, [&](uint32_t f) { return key[f] >= 0; },
+      [&](uint32_t f, uint32_t g) { return key[g] == key[f]; }, label);
 }
 
 MeshInfo meshInfo(const Mesh& mesh, const Adjacency& adj, double sliver_angle_deg) {

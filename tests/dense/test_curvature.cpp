@@ -152,6 +152,33 @@ TEST(DenseCurvature, RejectsBadInput) {
   EXPECT_THROW(meanCurvature(m, Adjacency{}, {0}, {}, {}), Error);
 }
 
+TEST(DenseCurvature, MaxLiftBoundsTheCentroidLift) {
+  // max_lift = 0 clamps the lift to nothing: exactly the unlifted values.
+  // The default lift moves H on a sphere (it removes the faceting bias).
+  const Mesh m = icosphere(1.0, 8);
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams off, zero, lifted;
+  off.lift_centroid = false;
+  zero.max_lift = 0;
+  const auto a = meanCurvature(m, Adjacency{}, faces, group, off);
+  const auto b = meanCurvature(m, Adjacency{}, faces, group, zero);
+  const auto c = meanCurvature(m, Adjacency{}, faceMetrics(m), faces, group, lifted);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+  double moved = 0;
+  for (size_t i = 0; i < a.size(); ++i) moved = std::max(moved, std::abs(c[i] - a[i]));
+  EXPECT_GT(moved, 0.01);  // H = 1: the unlifted bias is several percent
+  for (double bad : {-0.1, 1.0, double(NAN)}) {
+    CurvatureParams cp;
+    cp.max_lift = bad;
+    EXPECT_THROW(meanCurvature(m, Adjacency{}, faces, group, cp), Error);
+  }
+  // A table of another mesh is refused.
+  EXPECT_THROW(meanCurvature(m, Adjacency{}, faceMetrics(icosphere(1.0, 2)), faces, group, lifted), Error);
+}
+
 TEST(DenseCurvature, PaperSubdivisionAgreesWithExactIntegral) {
   // The paper's 80 spherical triangles refined three times (finest crossing
   // ones by inside fraction) against the exact integral, both at the raw

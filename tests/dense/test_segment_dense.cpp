@@ -97,4 +97,7 @@ TEST(DenseSegment, EmptyAndMismatchedMasks) {
   const DenseResult r = segmentDense(m, adj, std::vector<uint8_t>(m.numFaces(), 0));
   EXPECT_EQ(r.num_regions, 0u);
   EXPECT_THROW(segmentDense(m, adj, {1}), Error);
+  // The pipeline's FaceMetrics table must be that of the mesh.
+  const FaceMetrics other = faceMetrics(normalized(icosphere(1, 2)));
+  EXPECT_THROW(segmentDense(m, adj, other, std::vector<uint8_t>(m.numFaces(), 1)), Error);
 }

@@ -81,6 +81,20 @@ TEST(Adjacency, ComponentsByKey) {
   EXPECT_EQ(label[3], 1);
 }
 
+TEST(Adjacency, ComponentsByRule) {
+  // The unit cube's faces joined only across edges between coplanar
+  // triangles: its six sides, numbered by first face.
+  const Mesh m = test::unitCube();
+  const Adjacency adj = buildAdjacency(m);
+  std::vector<int32_t> label;
+  auto coplanar = [&](uint32_t f, uint32_t g) { return faceNormal(m, f) == faceNormal(m, g); };
+  EXPECT_EQ(labelComponentsIf(m.numFaces(), adj, [](uint32_t) { return true; }, coplanar, label), 6u);
+  EXPECT_EQ(label, (std::vector<int32_t>{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5}));
+  // Faces left out (in false) keep label -1 and do not connect others.
+  EXPECT_EQ(labelComponentsIf(m.numFaces(), adj, [](uint32_t f) { return f >= 4; }, coplanar, label), 4u);
+  EXPECT_EQ(label, (std::vector<int32_t>{-1, -1, -1, -1, 0, 0, 1, 1, 2, 2, 3, 3}));
+}
+
 TEST(Adjacency, EmptyMesh) {
   const Mesh m;
   const Adjacency a = buildAdjacency(m);
