@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cadseg/mesh.h"
+#include "mesh_builder.h"  // unitSquare, unitCube, soup, MeshBuilder
 
 namespace cadseg::test {
 
@@ -56,23 +57,6 @@ inline bool sanitized() {
 #else
   return false;
 #endif
-}
-
-// Two triangles forming a unit square in z = 0.
-inline Mesh unitSquare() {
-  Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  m.triangles = {{0, 1, 2}, {0, 2, 3}};
-  return m;
-}
-
-// Closed, outward unit cube (12 triangles).
-inline Mesh unitCube() {
-  Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                 {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-  return m;
 }
 
 }  // namespace cadseg::test

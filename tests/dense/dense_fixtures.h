@@ -1,31 +1,17 @@
 // Analytic test meshes for the §5 tests (built here, in the test).
 #pragma once
 #include <cmath>
-#include <map>
 #include <numbers>
-#include <tuple>
 #include <utility>
 #include <vector>
 #include <algorithm>
 
 #include "cadseg/mesh.h"
+#include "mesh_builder.h"
 
 namespace cadseg::testing_dense {
 
-// Adds vertices welded by position (rounded to 1e-9 of the unit).
-struct MeshBuilder {
-  Mesh m;
-  std::map<std::tuple<long long, long long, long long>, uint32_t> ids;
-  uint32_t vertex(const Vec3& p) {
-    auto key = std::make_tuple(std::llround(p.x * 1e9), std::llround(p.y * 1e9), std::llround(p.z * 1e9));
-    auto [it, fresh] = ids.try_emplace(key, static_cast<uint32_t>(m.positions.size()));
-    if (fresh) m.positions.push_back(p);
-    return it->second;
-  }
-  void tri(const Vec3& a, const Vec3& b, const Vec3& c) { m.triangles.push_back({vertex(a), vertex(b), vertex(c)}); }
-  // Quad a b c d counter-clockwise from outside.
-  void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { tri(a, b, c); tri(a, c, d); }
-};
+using test::MeshBuilder;
 
 // Icosahedron with every face split n × n, projected on the sphere: edge ≈ 1.1 R / n.
 inline Mesh icosphere(double R, int n, Vec3 centre = {}) {
@@ -48,7 +34,7 @@ inline Mesh icosphere(double R, int n, Vec3 centre = {}) {
         if (i + j + 2 <= n) b.tri(P(a, bb, c, i + 1, j), P(a, bb, c, i + 1, j + 1), P(a, bb, c, i, j + 1));
       }
   }
-  return b.m;
+  return b.mesh;
 }
 
 // Cylinder of radius R along z from 0 to h, closed by fan caps; nu around, nz along.
@@ -67,7 +53,7 @@ inline Mesh closedCylinder(double R, double h, int nu, int nz) {
     b.tri({0, 0, h}, P(i, h), P(i + 1, h));
     b.tri({0, 0, 0}, P(i + 1, 0), P(i, 0));
   }
-  return b.m;
+  return b.mesh;
 }
 
 // Torus around z: major R, minor a; nu around the axis, nv around the tube.
@@ -79,7 +65,7 @@ inline Mesh torus(double R, double a, int nu, int nv, Vec3 centre = {}) {
   };
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) b.quad(P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1));
-  return b.m;
+  return b.mesh;
 }
 
 // Axis-aligned box [0,s]^3, each face an n × n grid.
@@ -99,7 +85,7 @@ inline Mesh gridBox(double s, int n) {
           if (side == 1) b.quad(P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1));
           else b.quad(P(i, j), P(i, j + 1), P(i + 1, j + 1), P(i + 1, j));
         }
-  return b.m;
+  return b.mesh;
 }
 
 // Surface of revolution about z of the profile (rho, z) (rho = 0 at the ends
@@ -117,7 +103,7 @@ inline Mesh revolve(const std::vector<std::pair<double, double>>& prof, int nu) 
       else if (prof[k + 1].first == 0) b.tri(P(k, i), P(k, i + 1), P(k + 1, i));
       else b.quad(P(k, i), P(k, i + 1), P(k + 1, i + 1), P(k + 1, i));
     }
-  return b.m;
+  return b.mesh;
 }
 
 // Capsule: cylinder of radius R, length L (z in [0, L]) with hemispherical

@@ -6,18 +6,7 @@
 
 using namespace cadseg;
 
-namespace {
-// Triangle soup of the cube: three vertices per triangle, as STL gives.
-Mesh soup(const Mesh& m) {
-  Mesh s;
-  for (size_t f = 0; f < m.numFaces(); ++f) {
-    const uint32_t b = uint32_t(s.positions.size());
-    for (int c = 0; c < 3; ++c) s.positions.push_back(m.corner(f, c));
-    s.triangles.push_back({b, b + 1, b + 2});
-  }
-  return s;
-}
-}  // namespace
+using test::soup;
 
 TEST(Weld, ExactMatchRecoversSharedVertices) {
   WeldResult w = weld(soup(test::unitCube()));

@@ -2,44 +2,17 @@
 // (test-local; the full fixture set lives in cadseg/synth.h).
 #pragma once
 #include <cmath>
-#include <map>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "cadseg/mesh.h"
 #include "cadseg/segmentation.h"
+#include "mesh_builder.h"
 
 namespace cadseg::testfix {
 
-struct Builder {
-  Mesh mesh;
-  std::vector<int> gt;                 // per face: GT segment
-  std::vector<SurfaceType> gt_type;    // per segment
-  std::map<std::tuple<long long, long long, long long>, uint32_t> index;  // welded on a 1e-9 grid
-
-  uint32_t v(const Vec3& p) {
-    auto key = std::make_tuple(std::llround(p.x * 1e9), std::llround(p.y * 1e9), std::llround(p.z * 1e9));
-    auto it = index.find(key);
-    if (it != index.end()) return it->second;
-    const uint32_t id = uint32_t(mesh.positions.size());
-    mesh.positions.push_back(p);
-    index.emplace(key, id);
-    return id;
-  }
-  int segment(SurfaceType t) {
-    gt_type.push_back(t);
-    return int(gt_type.size() - 1);
-  }
-  void tri(const Vec3& a, const Vec3& b, const Vec3& c, int seg) {
-    mesh.triangles.push_back({v(a), v(b), v(c)});
-    gt.push_back(seg);
-  }
-  void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int seg) {
-    tri(a, b, c, seg);
-    tri(a, c, d, seg);
-  }
-};
+// Per-face GT in gt, per-segment type in gt_type (tests/mesh_builder.h).
+using Builder = test::MeshBuilder;
 
 inline Vec3 onCircle(const Vec3& c, const Vec3& e1, const Vec3& e2, double r, double t) {
   return c + e1 * (r * std::cos(t)) + e2 * (r * std::sin(t));
