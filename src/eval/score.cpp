@@ -1,4 +1,4 @@
-// Scores of a segmentation against the B-rep ground truth, exactly as
+// Beyond the paper: scores of a segmentation against the B-rep ground truth, exactly as
 // ../shared/tools/score.py computes them (../shared/data/README.md): the
 // same per-key accumulation order (plain sums in triangle order where the
 // script uses them) and exact summation where the script uses math.fsum,

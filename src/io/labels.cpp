@@ -1,4 +1,4 @@
-// Per-triangle label files: `.gt.txt` and `.pred.txt` (../shared/data/README.md).
+// Beyond the paper: per-triangle label files: `.gt.txt` and `.pred.txt` (../shared/data/README.md).
 #include <algorithm>
 
 #include "readers.h"

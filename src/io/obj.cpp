@@ -1,4 +1,4 @@
-// Wavefront OBJ reader on tinyobjloader; polygons are fan-triangulated here
+// Beyond the paper: Wavefront OBJ reader on tinyobjloader; polygons are fan-triangulated here
 // so that every triangle keeps its input face index.
 #include <sstream>
 #include <tiny_obj_loader.h>

@@ -1,4 +1,4 @@
-// OFF reader (OFF, COFF, NOFF headers; colours and extra fields ignored).
+// Beyond the paper: OFF reader (OFF, COFF, NOFF headers; colours and extra fields ignored).
 #include "readers.h"
 
 namespace cadseg::io {

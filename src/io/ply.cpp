@@ -1,4 +1,4 @@
-// PLY reader: ASCII, binary little and big endian; vertex x/y/z and the face
+// Beyond the paper: PLY reader: ASCII, binary little and big endian; vertex x/y/z and the face
 // index list; other elements and properties are skipped.
 #include <algorithm>
 #include <bit>

@@ -1,4 +1,4 @@
-// Reading a mesh file: format detection and the file image.
+// Beyond the paper: reading a mesh file: format detection and the file image.
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// STL reader (binary and ASCII). The hot path: a 1M-triangle binary STL
+// Beyond the paper: STL reader (binary and ASCII). The hot path: a 1M-triangle binary STL
 // is decoded straight from the file image.
 #include <cstring>
 

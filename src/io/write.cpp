@@ -1,4 +1,4 @@
-// Writers: atomic files, binary STL, coloured PLY, grouped OBJ.
+// Beyond the paper: writers: atomic files, binary STL, coloured PLY, grouped OBJ.
 #include <atomic>
 #include <cerrno>
 #include <cstdio>

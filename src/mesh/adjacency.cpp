@@ -1,4 +1,4 @@
-// Implicit-halfedge adjacency (he = 3f + corner) with explicit boundary and
+// Paper §3 support: implicit-halfedge adjacency (he = 3f + corner) with explicit boundary and
 // non-manifold edges; components; the facts of `cadseg info`.
 #include "cadseg/adjacency.h"
 

@@ -1,4 +1,4 @@
-// Fixture builder (issue 2 item 6: analytic fixtures triangulated the way
+// Beyond the paper: fixture builder (issue 2 item 6: analytic fixtures triangulated the way
 // CAD exporters do); the planar-face triangulator is in triangulate.cpp.
 #include "builder.h"
 

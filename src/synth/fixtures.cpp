@@ -1,4 +1,4 @@
-// Analytic fixtures with exact ground truth (issue 2 item 6; the fixtures
+// Beyond the paper: analytic fixtures with exact ground truth (issue 2 item 6; the fixtures
 // the §4 sparse and §5 dense acceptance tests name). Planar faces use their
 // boundary vertices only, cylinders/cones are strips between boundary
 // circles, blends are small regular triangles -- as OCCT / SolidWorks export.

@@ -1,4 +1,4 @@
-// The filleted block fixture (the §5 dense acceptance part: fillets, sphere
+// Beyond the paper: the filleted block fixture (the §5 dense acceptance part: fillets, sphere
 // corners, boss with torus fillet, countersunk hole) and rigid transforms
 // of fixtures, with exact ground truth (issue 2 item 6).
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Plate fixtures with exact ground truth (issue 2 item 6; the §4 sparse
+// Beyond the paper: plate fixtures with exact ground truth (issue 2 item 6; the §4 sparse
 // acceptance tests' plates with holes, countersinks, counterbores, bosses).
 #include <algorithm>
 #include <array>
