@@ -189,6 +189,8 @@ void denseParams(List& l) {
         "§5.2: modes closer than this fraction of the bandwidths coincide");
   l.boolean(F(curvature, lift_centroid), {},
             "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
+  l.real(F(curvature, max_lift), {}, {}, 0, 0.999999, "r",
+         "cadseg §5.1: the largest centroid lift, as a share of the sphere radius r (below 1)");
   l.count(F(meanshift, max_seeds), {}, 1, kCount, "seeds",
           "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
   l.pos(F(meanshift, seed_cell), {}, {}, 100, "bandwidths", "cadseg §5.2: bin size in bandwidths");
@@ -197,8 +199,6 @@ void denseParams(List& l) {
   l.deg(F(meanshift, crease_angle_deg), {}, "cadseg §5: dense groups do not connect across creases sharper than this");
   l.count(F(meanshift, neck_erosion), {}, 0, kRings, "rings", "cadseg §5: regions are cut at necks this many faces wide");
   l.count(F(meanshift, neck_min_core), {}, 1, kCount, "faces", "cadseg §5: faces a region core needs to survive a neck cut");
-  l.real(F(meanshift, relative_bandwidth), {}, {}, 0, 100, {},
-         "cadseg §5.2: relative curvature bandwidth (0 = the paper's h_c)");
 }
 
 void typingParams(List& l) {

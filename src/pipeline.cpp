@@ -105,7 +105,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   MeanShiftParams mp = params.meanshift;
   if (params.threads) cp.threads = mp.threads = params.threads;
   cp.monitor = mp.monitor = pm;
-  const DenseResult dense = segmentDense(s, adj, rest, cp, mp);
+  const DenseResult dense = segmentDense(s, adj, metrics, rest, cp, mp);
   out.stats.T_u = dense.seconds_curvature;
   out.stats.T_m = dense.seconds_meanshift;
   out.stats.r_d = dense.groups;
