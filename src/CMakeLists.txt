@@ -30,4 +30,11 @@ if(CADSEG_HAVE_OCCT)
                           TKGeomAlgo TKG3d TKG2d TKMath TKernel TKShHealing TKBO nlohmann_json::nlohmann_json fmt::fmt)
     target_compile_definitions(cadseg_step PUBLIC CADSEG_HAVE_OCCT=1)
   endif()
+  # B-rep export (include/cadseg/brep.h).
+  file(GLOB CADSEG_BREP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/brep/*.cpp)
+  add_library(cadseg_brep ${CADSEG_BREP_SOURCES})
+  target_include_directories(cadseg_brep PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(cadseg_brep SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(cadseg_brep PUBLIC cadseg PRIVATE TKSTEP TKXSBase TKBRep TKTopAlgo TKGeomBase TKGeomAlgo
+                        TKG3d TKG2d TKMath TKernel TKShHealing Eigen3::Eigen nlohmann_json::nlohmann_json)
 endif()

@@ -4,6 +4,9 @@ file(GLOB_RECURSE CADSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 if(NOT TARGET cadseg_step)
   list(FILTER CADSEG_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/step/")
 endif()
+if(NOT TARGET cadseg_brep)
+  list(FILTER CADSEG_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/brep/")
+endif()
 add_executable(cadseg_tests ${CADSEG_TEST_SOURCES})
 target_include_directories(cadseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${HTTPLIB_INCLUDE_DIR})
 target_link_libraries(cadseg_tests PRIVATE cadseg GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt
@@ -13,6 +16,9 @@ if(TARGET cadseg_step)
   target_include_directories(cadseg_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(cadseg_tests PRIVATE cadseg_step TKSTEP TKXSBase TKBO TKPrim TKTopAlgo TKBRep TKGeomBase
                         TKG3d TKMath TKernel)
+endif()
+if(TARGET cadseg_brep)
+  target_link_libraries(cadseg_tests PRIVATE cadseg_brep)
 endif()
 target_compile_definitions(cadseg_tests PRIVATE
   CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}"

@@ -45,6 +45,9 @@ struct LoadedMesh {
 // Reads and welds; throws cadseg::Error with a clear message on bad input.
 LoadedMesh loadMesh(const MeshInputOptions& opt);
 
+// Throws cadseg::Error when the folder of an output PREFIX does not exist.
+void requireOutputFolder(const std::string& prefix);
+
 // Prints a warning line on stderr ("cadseg: warning: ...").
 void warn(const std::string& msg);
 

@@ -50,9 +50,7 @@ int runSegment() {
   PipelineParams params = resolveParams(g.params);
   params.threads = g.threads;
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(g.prefix).parent_path();
-  if (!dir.empty() && !fs::is_directory(dir))
-    throw Error("output folder '" + dir.string() + "' does not exist; create it or choose another -o PREFIX");
+  requireOutputFolder(g.prefix);
 
   LoadedMesh lm = loadMesh(g.in);
   const double t_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

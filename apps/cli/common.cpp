@@ -1,4 +1,5 @@
 // Shared CLI helpers: the verb registry and mesh loading.
+#include <filesystem>
 #include <iostream>
 
 #include "cadseg/error.h"
@@ -35,6 +36,12 @@ LoadedMesh loadMesh(const MeshInputOptions& opt) {
   out.format = toString(r.format);
   for (const auto& w : out.warnings) warn(w);
   return out;
+}
+
+void requireOutputFolder(const std::string& prefix) {
+  const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw Error("output folder '" + dir.string() + "' does not exist; create it or choose another -o PREFIX");
 }
 
 void warn(const std::string& msg) { std::cerr << "cadseg: warning: " << msg << "\n"; }

@@ -1,0 +1,100 @@
+// `cadseg brep MESH -o PREFIX`: segment, then rebuild a B-rep on the fitted
+// surfaces (include/cadseg/brep.h). Writes PREFIX.step and PREFIX.brep.json.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "cadseg/brep.h"
+#include "cadseg/error.h"
+#include "cadseg/io.h"
+#include "cadseg/pipeline.h"
+#include "cli.h"
+#include "params.h"
+#include "progress.h"
+
+namespace cadseg::cli {
+namespace {
+
+struct BrepOptions {
+  MeshInputOptions in;
+  std::string prefix;
+  ParamOptions params;
+  BrepParams brep;
+  int threads = 0;
+  bool quiet = false;
+} g;
+
+int runBrep() {
+  const auto t0 = std::chrono::steady_clock::now();
+  PipelineParams params = resolveParams(g.params);
+  params.threads = g.threads;
+  requireOutputFolder(g.prefix);
+  const LoadedMesh lm = loadMesh(g.in);
+  ProgressBar bar(!g.quiet && lm.mesh.numFaces() > 20000);
+  const Segmentation seg = segment(lm.mesh, params, [&](const char* s, double f) { bar.update(s, f); });
+  bar.finish();
+  const double t_seg = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const BrepResult r = buildBrep(lm.mesh, seg, g.brep);
+  // The JSON is composed before the STEP is written: a failure leaves neither.
+  const std::string json = encodeBrepJson(r);
+  writeBrepStep(r, g.prefix + ".step");
+  writeFileAtomic(g.prefix + ".brep.json", json);
+  // Round trip: each triangle labelled by the B-rep face its centroid lies on.
+  std::string rt;
+  for (int32_t l : r.face_of_triangle)
+    rt += fmt::format("{} {}\n", l, l >= 0 ? toString(seg.regions[l].type) : "freeform");
+  writeFileAtomic(g.prefix + ".roundtrip.txt", rt);
+  if (!g.quiet) {
+    for (const std::string& w : r.warnings) warn(w);
+    std::cout << fmt::format(
+        "{}: {} regions -> {} faces ({} faceted from {} regions), {} solid(s), {} shell(s), {}; volume {:.6g} "
+        "(mesh {:.6g}); mesh->B-rep max {:.3g}\n",
+        g.in.path, seg.regions.size(), r.faces, r.faceted_faces, r.faceted_regions, r.solids, r.shells,
+        r.valid ? "valid" : "NOT valid", r.brep_volume, r.mesh_volume, r.mesh_to_brep_max);
+    std::cout << fmt::format("  wrote {0}.step {0}.brep.json {0}.roundtrip.txt  (segment {1:.3f} s, B-rep {2:.3f} s)\n",
+                             g.prefix, t_seg, r.seconds);
+  }
+  return 0;
+}
+
+CommandRegistrar reg{
+    {"brep", 35,
+     [](CLI::App& app) {
+       CLI::App* c = app.add_subcommand(
+           "brep",
+           "Rebuild a B-rep solid from a CAD mesh: segment it (as `cadseg segment`), put each region's face on its "
+           "fitted plane, cylinder, cone, sphere or torus, bounded by the region's boundary projected onto its "
+           "neighbours' surfaces (edges: exact lines and circles where the points lie on one, else B-splines); "
+           "freeform regions and faces that cannot be built are kept as their triangles (faceted, named in the "
+           "warnings). A solid where the mesh is closed, else a shell. Writes PREFIX.step (AP214) and "
+           "PREFIX.roundtrip.txt ('<region> <type>' per triangle: the B-rep face its centroid lies on, for `cadseg eval`) and PREFIX.brep.json: valid (BRepCheck_Analyzer), closed, solids, shells, faces by type, faceted regions, "
+           "edge curve counts, B-rep and mesh volume, mesh->B-rep max/mean distance (mesh vertices to their "
+           "region's surface), the largest boundary-vertex shift, per region its faces, type, surface parameters and "
+           "max deviation, and warnings. Bad input: exit 2, one message, no STEP written");
+       addMeshInput(c, g.in);
+       c->add_option("-o,--output", g.prefix, "Output prefix (its folder must exist)")->required();
+       c->add_option("--curve-tolerance", g.brep.curve_tolerance,
+                     "Input units: points within this of a line/circle make that exact edge, else the B-spline "
+                     "approximation tolerance (0 = 1e-4 of the bounding-box diagonal)")
+           ->capture_default_str()
+           ->check(CLI::NonNegativeNumber);
+       c->add_option("--projection-iterations", g.brep.projection_iterations,
+                     "Gauss-Newton iterations moving boundary vertices onto their surfaces (1..200)")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 200));
+       c->add_option("--projection-damping", g.brep.projection_damping,
+                     "Relative damping of that projection, for tangent joins (0..1)")
+           ->capture_default_str()
+           ->check(CLI::Range(0.0, 1.0));
+       c->add_option("--threads", g.threads, "Worker threads of the segmentation (0 = all cores)")
+           ->capture_default_str()
+           ->check(CLI::NonNegativeNumber);
+       c->add_flag("--quiet", g.quiet, "No summary and no warnings on stdout/stderr, no progress bar");
+       addParamOptions(c, g.params);
+       return c;
+     },
+     runBrep}};
+
+}  // namespace
+}  // namespace cadseg::cli

@@ -1,0 +1,101 @@
+// B-rep export (beyond the paper; issue 16): from a segmented CAD mesh back
+// to a solid whose faces lie on the regions' fitted surfaces, written as STEP.
+//
+// Construction (src/brep):
+//   - topology from the mesh: region boundary edges chained into chains
+//     between corner vertices (a vertex where three or more regions, or the
+//     mesh's open border, meet, or where more than two boundary edges meet);
+//     a chain with no corner is a closed loop;
+//   - every boundary vertex is moved onto the surfaces of the analytic
+//     regions around it (Gauss-Newton projection onto their intersection,
+//     damped so tangent joins stay well posed);
+//   - an edge between two analytic regions is one curve through its projected
+//     points: an exact line or circle (arc) when all points lie on one within
+//     `curve_tolerance`, else a B-spline approximation
+//     (GeomAPI_PointsToBSpline); an edge touching a faceted region is the
+//     mesh polyline (one straight edge per mesh edge);
+//   - each analytic region becomes one face on its surface (gp_Pln,
+//     gp_Cylinder, gp_Cone, gp_Sphere, gp_Torus, input units) with its loops
+//     as wires, repaired by ShapeFix_Face (pcurves, missing seams); a region
+//     without boundary on a closed surface (a whole sphere or torus) gets the
+//     surface's natural bounds;
+//   - freeform regions, regions whose fit OCCT cannot represent (a lemon
+//     torus) and regions whose face fails to build or check are kept as their
+//     triangles (one planar face per triangle: "faceted"), named in the
+//     warnings; no B-spline surfaces yet;
+//   - edges are shared between faces by construction (no sewing); the faces
+//     form a shell, a solid (BRepBuilderAPI_MakeSolid + ShapeFix_Solid) when
+//     the mesh is closed; BRepCheck_Analyzer decides "valid".
+// Same mesh + segmentation + params => byte-identical STEP and JSON.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cadseg/mesh.h"
+#include "cadseg/pipeline.h"
+#include "cadseg/segmentation.h"
+
+namespace cadseg {
+
+struct BrepParams {
+  // Largest distance (input units) of an edge's projected points to a line or
+  // circle for the edge to be made that exact curve, and the tolerance of the
+  // B-spline approximation otherwise. <= 0 (default): 1e-4 of the bounding-box
+  // diagonal. Range: >= 0.
+  double curve_tolerance = 0;
+  // Gauss-Newton iterations of the boundary-vertex projection (default 20,
+  // range 1..200) and its damping: the regulariser added to the normal
+  // equations, relative (default 1e-3, range 0..1; it keeps tangent joins,
+  // whose normals are parallel, from moving vertices far).
+  int projection_iterations = 20;
+  double projection_damping = 1e-3;
+  // Label each input triangle by the B-rep face its centroid lies on
+  // (BrepResult::face_of_triangle) — the round-trip check. Default true.
+  bool label_triangles = true;
+};
+
+struct BrepFaceReport {
+  int32_t region = -1;      // segmentation region id (-1: unassigned triangles)
+  SurfaceType type = SurfaceType::Freeform;  // the region's type
+  bool faceted = false;     // kept as its triangles
+  uint32_t brep_faces = 0;  // faces in the B-rep (triangles when faceted)
+  Primitive surface;        // the fitted surface used (input units)
+  double max_deviation = 0; // largest distance of the region's mesh vertices to the surface
+};
+
+struct BrepShapeData;  // the OCCT shape, private to src/brep
+
+struct BrepResult {
+  bool valid = false;   // BRepCheck_Analyzer on the final shape
+  bool closed = false;  // the mesh has no boundary or non-manifold edge
+  uint32_t solids = 0, shells = 0, faces = 0;
+  uint32_t faceted_regions = 0, faceted_faces = 0;
+  double brep_volume = 0;  // BRepGProp volume (0 for a shell)
+  double mesh_volume = 0;  // signed tetrahedron volume of the mesh
+  // Mesh -> B-rep: every mesh vertex to the surface of each region it
+  // belongs to (max and mean); boundary vertices' shift by the projection.
+  double mesh_to_brep_max = 0, mesh_to_brep_mean = 0;
+  double vertex_shift_max = 0;
+  double curve_tolerance = 0;  // resolved
+  uint32_t edges_line = 0, edges_circle = 0, edges_bspline = 0, edges_polyline = 0;
+  std::vector<BrepFaceReport> regions;  // index = region id; unassigned last if any
+  std::vector<int32_t> face_of_triangle;  // region id of the B-rep face per triangle (-1: none)
+  std::vector<std::string> warnings;
+  double seconds = 0;
+  std::shared_ptr<const BrepShapeData> shape;
+};
+
+// mesh: welded, input units; seg: segment(mesh). Throws cadseg::Error on bad
+// params or a segmentation that does not match the mesh. Never drops a
+// region: what cannot be built is faceted and named in warnings.
+BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams& params = {});
+
+// Writes the B-rep as STEP AP214 to path (through a temporary file renamed
+// into place; nothing is left at path on failure). Throws cadseg::Error.
+void writeBrepStep(const BrepResult& r, const std::string& path);
+// The PREFIX.brep.json document (see apps/cli/cmd_brep.cpp --help).
+std::string encodeBrepJson(const BrepResult& r);
+
+}  // namespace cadseg

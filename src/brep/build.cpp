@@ -1,0 +1,296 @@
+// B-rep export, beyond the paper: the construction of include/cadseg/brep.h
+// (projection, edges, faces with faceted fallback, shell or solid, check).
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <GProp_GProps.hxx>
+#include <ShapeFix_Shell.hxx>
+#include <ShapeFix_Solid.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Shell.hxx>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "brep/internal.h"
+#include "cadseg/error.h"
+
+namespace cadseg {
+namespace brep {
+namespace {
+
+// One construction round for a given faceted set.
+struct Round {
+  std::vector<Vec3> pos;
+  std::vector<TopoDS_Face> faces;
+  std::vector<uint32_t> faces_per_region;
+  std::vector<int32_t> failed;  // analytic regions whose face failed
+  std::vector<std::string> why;
+  std::vector<TopoDS_Face> region_face;  // per label: the analytic face (null if faceted)
+  EdgeCounts counts;
+  size_t skipped = 0;
+};
+
+struct Context {
+  const Mesh& mesh;
+  const Topology& topo;
+  const std::vector<std::vector<uint32_t>>& faces_of;  // per label
+  const std::vector<Primitive>& prim;                  // per label (Freeform when none)
+  const BrepParams& params;
+  double tol;
+};
+
+std::vector<Vec3> projectedPositions(const Context& c, const std::vector<uint8_t>& faceted) {
+  std::vector<Vec3> pos = c.mesh.positions;
+  std::vector<const Primitive*> prims;
+  for (size_t v = 0; v < pos.size(); ++v) {
+    if (!c.topo.on_boundary[v]) continue;
+    prims.clear();
+    for (int32_t l : c.topo.labels_at[v])
+      if (!faceted[l]) prims.push_back(&c.prim[l]);
+    pos[v] = projectOnto(prims, pos[v], c.params.projection_iterations, c.params.projection_damping);
+  }
+  return pos;
+}
+
+// A point and outward normal of the label's largest triangle.
+void sample(const Mesh& m, const std::vector<uint32_t>& faces, Vec3* p, Vec3* n) {
+  double best = -1;
+  for (uint32_t f : faces) {
+    const Vec3 c = cross(m.corner(f, 1) - m.corner(f, 0), m.corner(f, 2) - m.corner(f, 0));
+    if (norm(c) > best) {
+      best = norm(c);
+      *n = normalized(c);
+      *p = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0;
+    }
+  }
+}
+
+Round buildRound(const Context& c, const std::vector<uint8_t>& faceted) {
+  Round r;
+  const size_t nl = c.faces_of.size();
+  r.pos = projectedPositions(c, faceted);
+  EdgeBuilder eb(r.pos, c.tol);
+  std::vector<std::vector<TopoDS_Edge>> chain_edges;
+  for (const Chain& ch : c.topo.chains) {
+    const bool poly = faceted[ch.left] || (ch.right >= 0 && faceted[ch.right]);
+    chain_edges.push_back(eb.chainEdges(ch, poly));
+  }
+  r.faces_per_region.assign(nl, 0);
+  r.region_face.assign(nl, TopoDS_Face());
+  for (size_t l = 0; l < nl; ++l) {
+    if (c.faces_of[l].empty()) continue;
+    if (faceted[l]) {
+      const auto fs = facetedFaces(c.mesh, c.faces_of[l], r.pos, eb, &r.skipped);
+      r.faces.insert(r.faces.end(), fs.begin(), fs.end());
+      r.faces_per_region[l] = uint32_t(fs.size());
+      continue;
+    }
+    Vec3 p, n;
+    sample(c.mesh, c.faces_of[l], &p, &n);
+    const Handle(Geom_Surface) surf = makeSurface(c.prim[l], p);
+    std::string why;
+    TopoDS_Face f;
+    if (!surf.IsNull()) {
+      const bool flip = !normalAgrees(surf, p, n);
+      f = analyticFace(surf, regionLoops(c.topo, int32_t(l), chain_edges), flip, c.tol, &why);
+    } else {
+      why = "OCCT has no such surface";
+    }
+    if (f.IsNull()) {
+      r.failed.push_back(int32_t(l));
+      r.why.push_back(why);
+      continue;
+    }
+    r.faces.push_back(f);
+    r.region_face[l] = f;
+    r.faces_per_region[l] = 1;
+  }
+  r.counts = eb.counts;
+  return r;
+}
+
+// Free edges of a shape: edges used by one face only (seams count twice).
+size_t freeEdges(const TopoDS_Shape& s) {
+  TopTools_IndexedDataMapOfShapeListOfShape m;
+  TopExp::MapShapesAndAncestors(s, TopAbs_EDGE, TopAbs_FACE, m);
+  size_t n = 0;
+  for (int i = 1; i <= m.Extent(); ++i)
+    if (m(i).Extent() < 2 && !BRep_Tool::Degenerated(TopoDS::Edge(m.FindKey(i)))) {
+      const TopoDS_Face& f = TopoDS::Face(m(i).First());
+      if (!BRep_Tool::IsClosed(TopoDS::Edge(m.FindKey(i)), f)) ++n;
+    }
+  return n;
+}
+
+// Shell(s) from the faces; a solid per closed shell when the mesh is closed.
+// Edges are shared by construction; where ShapeFix_Face replaced one (a seam
+// split), sewing at sew_tol joins the copies again.
+TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, double sew_tol,
+                      std::vector<std::string>* warnings) {
+  BRep_Builder b;
+  TopoDS_Shell shell;
+  b.MakeShell(shell);
+  for (const TopoDS_Face& f : faces) b.Add(shell, f);
+  TopoDS_Shape joined = shell;
+  if (freeEdges(shell) > 0) {
+    BRepBuilderAPI_Sewing sew(sew_tol);
+    for (const TopoDS_Face& f : faces) sew.Add(f);
+    sew.Perform();
+    joined = sew.SewedShape();
+  }
+  TopoDS_Shape shells = joined;
+  if (joined.ShapeType() == TopAbs_SHELL) {
+    ShapeFix_Shell fs(TopoDS::Shell(joined));
+    fs.FixFaceOrientation(TopoDS::Shell(joined));
+    shells = fs.Shape();
+  }
+  if (!make_solid) return shells;
+  TopoDS_Compound out;
+  b.MakeCompound(out);
+  for (TopExp_Explorer ex(shells, TopAbs_SHELL); ex.More(); ex.Next()) {
+    const TopoDS_Shell s = TopoDS::Shell(ex.Current());
+    if (!BRep_Tool::IsClosed(s)) {
+      warnings->push_back("a shell of the B-rep is not closed (free edges), kept as a shell");
+      b.Add(out, s);
+      continue;
+    }
+    BRepBuilderAPI_MakeSolid ms(s);
+    ShapeFix_Solid sfs(ms.Solid());
+    sfs.Perform();
+    b.Add(out, sfs.Solid());
+  }
+  return out;
+}
+
+}  // namespace
+}  // namespace brep
+
+namespace {
+
+void validate(const Mesh& mesh, const Segmentation& seg, const BrepParams& p) {
+  if (seg.region_of_face.size() != mesh.numFaces())
+    throw Error("brep: the segmentation has " + std::to_string(seg.region_of_face.size()) + " face labels for a mesh of " +
+                std::to_string(mesh.numFaces()) + " triangles; segment this mesh first");
+  for (int32_t r : seg.region_of_face)
+    if (r >= int32_t(seg.regions.size()))
+      throw Error("brep: a face names region " + std::to_string(r) + " of " + std::to_string(seg.regions.size()) +
+                  "; the segmentation is inconsistent");
+  if (!(p.curve_tolerance >= 0) || !std::isfinite(p.curve_tolerance))
+    throw Error("brep: curve_tolerance must be >= 0 (0 = 1e-4 of the bounding-box diagonal)");
+  if (p.projection_iterations < 1 || p.projection_iterations > 200)
+    throw Error("brep: projection_iterations must be in 1..200");
+  if (!(p.projection_damping >= 0 && p.projection_damping <= 1))
+    throw Error("brep: projection_damping must be in 0..1");
+  if (mesh.numFaces() == 0) throw Error("brep: the mesh has no triangles");
+}
+
+double meshVolume(const Mesh& m) {
+  double v = 0;
+  for (size_t f = 0; f < m.numFaces(); ++f) v += dot(m.corner(f, 0), cross(m.corner(f, 1), m.corner(f, 2)));
+  return v / 6;
+}
+
+}  // namespace
+
+BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(mesh, seg, params);
+  brep::quietOcct();
+  BrepResult res;
+  const int32_t nr = int32_t(seg.regions.size());
+  const brep::Topology topo = brep::buildTopology(mesh, seg.region_of_face, nr);
+  const size_t nl = size_t(nr) + 1;
+  std::vector<std::vector<uint32_t>> faces_of(nl);
+  for (uint32_t f = 0; f < mesh.numFaces(); ++f) faces_of[topo.label[f]].push_back(f);
+  std::vector<Primitive> prim(nl);
+  std::vector<uint8_t> faceted(nl, 1);
+  for (int32_t r = 0; r < nr; ++r) {
+    prim[r] = seg.regions[r].fit;
+    faceted[r] = seg.regions[r].type == SurfaceType::Freeform || prim[r].type == SurfaceType::Freeform;
+  }
+  res.curve_tolerance = params.curve_tolerance > 0 ? params.curve_tolerance : 1e-4 * bounds(mesh).diagonal();
+  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance};
+  brep::Round round;
+  for (int attempt = 0;; ++attempt) {
+    round = brep::buildRound(ctx, faceted);
+    if (round.failed.empty() || attempt == 4) break;
+    for (size_t i = 0; i < round.failed.size(); ++i) {
+      faceted[round.failed[i]] = 1;
+      res.warnings.push_back("region " + std::to_string(round.failed[i]) + " (" +
+                             toString(seg.regions[round.failed[i]].type) + ") kept faceted: " + round.why[i]);
+    }
+  }
+  if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
+  res.closed = topo.closed;
+  if (!topo.closed)
+    res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
+  TopoDS_Shape shape;
+  try {
+    shape = brep::assemble(round.faces, topo.closed, 10 * res.curve_tolerance, &res.warnings);
+  } catch (const Standard_Failure& e) {
+    throw Error(std::string("brep: OCCT failed to assemble the faces: ") + e.GetMessageString());
+  }
+  res.valid = BRepCheck_Analyzer(shape).IsValid();
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
+  for (TopExp_Explorer ex(shape, TopAbs_SHELL); ex.More(); ex.Next()) res.shells++;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) res.faces++;
+  if (res.solids) {
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(shape, props);
+    res.brep_volume = props.Mass();
+  }
+  res.mesh_volume = meshVolume(mesh);
+  res.edges_line = round.counts.line;
+  res.edges_circle = round.counts.circle;
+  res.edges_bspline = round.counts.bspline;
+  res.edges_polyline = round.counts.polyline;
+  // Per region: its surface, faces and the deviation of its mesh vertices.
+  double dev_sum = 0;
+  size_t dev_n = 0;
+  for (size_t l = 0; l < nl; ++l) {
+    if (l == size_t(nr) && faces_of[l].empty()) break;
+    BrepFaceReport fr;
+    fr.region = l < size_t(nr) ? int32_t(l) : -1;
+    fr.type = l < size_t(nr) ? seg.regions[l].type : SurfaceType::Freeform;
+    fr.faceted = faceted[l];
+    fr.brep_faces = round.faces_per_region[l];
+    fr.surface = faceted[l] ? Primitive{} : prim[l];
+    std::set<uint32_t> verts;
+    for (uint32_t f : faces_of[l]) verts.insert(mesh.triangles[f].begin(), mesh.triangles[f].end());
+    for (uint32_t v : verts) {
+      const double d = faceted[l] ? norm(round.pos[v] - mesh.positions[v]) : distanceTo(prim[l], mesh.positions[v]);
+      fr.max_deviation = std::max(fr.max_deviation, d);
+      dev_sum += d;
+      dev_n++;
+      res.vertex_shift_max = std::max(res.vertex_shift_max, norm(round.pos[v] - mesh.positions[v]));
+    }
+    res.mesh_to_brep_max = std::max(res.mesh_to_brep_max, fr.max_deviation);
+    if (fr.faceted) {
+      res.faceted_regions++;
+      res.faceted_faces += fr.brep_faces;
+    }
+    res.regions.push_back(fr);
+  }
+  res.mesh_to_brep_mean = dev_n ? dev_sum / double(dev_n) : 0;
+  if (params.label_triangles) brep::labelTriangles(mesh, topo, round.region_face, prim, res.curve_tolerance, &res.face_of_triangle);
+  for (int32_t& l : res.face_of_triangle)
+    if (l == nr) l = -1;
+  auto data = std::make_shared<BrepShapeData>();
+  data->shape = shape;
+  res.shape = std::move(data);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace cadseg

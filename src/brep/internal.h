@@ -1,0 +1,110 @@
+// Internals of the B-rep export (beyond the paper), shared by src/brep/*.cpp.
+#pragma once
+#include <Geom_Surface.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <TopoDS_Vertex.hxx>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cadseg/brep.h"
+#include "cadseg/mesh.h"
+#include "cadseg/segmentation.h"
+
+namespace cadseg {
+
+struct BrepShapeData {
+  TopoDS_Shape shape;
+};
+
+namespace brep {
+
+// Label of the outside of an open mesh border.
+constexpr int32_t kOutside = -2;
+
+// A maximal run of boundary edges with the same region on each side.
+// verts[i] -> verts[i+1] is a half-edge of a triangle of `left`; `right` is
+// the region across (kOutside on the mesh border). closed: verts.front() ==
+// verts.back() and no corner on it.
+struct Chain {
+  std::vector<uint32_t> verts;
+  int32_t left = -1, right = -1;
+  bool closed = false;
+};
+
+struct Topology {
+  std::vector<int32_t> label;       // per face: region id, or the unassigned label
+  std::vector<Chain> chains;        // deterministic order
+  std::vector<uint8_t> corner;      // per vertex
+  std::vector<uint8_t> on_boundary; // per vertex
+  // per vertex: the region labels of its faces, ascending
+  std::vector<std::vector<int32_t>> labels_at;
+  bool closed = true;               // no border or non-manifold edge
+  size_t non_manifold_edges = 0;
+};
+
+// unassigned: the label given to faces with region -1.
+Topology buildTopology(const Mesh& mesh, const std::vector<int32_t>& region_of_face, int32_t unassigned);
+
+// Edges and vertices shared by the faces that use them (src/brep/edges.cpp).
+struct EdgeCounts {
+  uint32_t line = 0, circle = 0, bspline = 0, polyline = 0;
+};
+class EdgeBuilder {
+ public:
+  EdgeBuilder(const std::vector<Vec3>& pos, double tol) : pos_(pos), tol_(tol) {}
+  TopoDS_Vertex vertex(uint32_t v);
+  // The straight edge a -> b of one mesh edge (shared by both its faces).
+  TopoDS_Edge segment(uint32_t a, uint32_t b);
+  // The chain's edges, oriented along chain.verts: one curve, or the mesh
+  // polyline when `polyline` (or when no curve can be made).
+  std::vector<TopoDS_Edge> chainEdges(const Chain& ch, bool polyline);
+  EdgeCounts counts;
+
+ private:
+  bool curveEdge(const Chain& ch, TopoDS_Edge* e);
+  const std::vector<Vec3>& pos_;
+  double tol_;
+  std::map<uint32_t, TopoDS_Vertex> verts_;
+  std::map<uint64_t, TopoDS_Edge> segs_;  // key (min, max), stored min -> max
+};
+
+// Faces (src/brep/faces.cpp). The region's surface in input units, null
+// when OCCT has no such surface (freeform, a lemon torus). ref: a point near
+// the region, to place the cone's reference circle.
+Handle(Geom_Surface) makeSurface(const Primitive& prim, const Vec3& ref);
+// Oriented loops of a region: each a list of edges, end to start.
+std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t region,
+                                                  const std::vector<std::vector<TopoDS_Edge>>& chain_edges);
+// One face on surf bounded by loops (mesh orientation: the region on the
+// left seen from outside); flip: the surface's normal points into the
+// solid. Null face and *why set when it cannot be built or checked.
+TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std::vector<TopoDS_Edge>>& loops,
+                         bool flip, double tol, std::string* why);
+// Whether the surface's normal at the point nearest p agrees with n.
+bool normalAgrees(const Handle(Geom_Surface)& surf, const Vec3& p, const Vec3& n);
+// One planar face per triangle (vertices from eb). Degenerate triangles are
+// skipped and counted in *skipped.
+std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32_t>& faces,
+                                      const std::vector<Vec3>& pos, EdgeBuilder& eb, size_t* skipped);
+
+// Round trip (src/brep/labels.cpp): per triangle, the label of the B-rep
+// face its centroid lies on, among the labels of its corners (a faceted
+// label: its own triangle); -1 when none.
+void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<TopoDS_Face>& region_face,
+                    const std::vector<Primitive>& prim, double tol, std::vector<int32_t>* out);
+
+// Clears OCCT's default message printers once (the library stays silent).
+void quietOcct();
+
+// Signed distance of p to the analytic surface and its gradient (unit).
+double signedDistance(const Primitive& prim, const Vec3& p, Vec3* grad);
+// p moved onto all of prims (Gauss-Newton on their intersection).
+Vec3 projectOnto(const std::vector<const Primitive*>& prims, const Vec3& p, int iterations, double damping);
+
+}  // namespace brep
+}  // namespace cadseg
