@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # B-rep export over shared data: `cadseg brep` on every model of each folder,
 # then per folder valid/closed counts, faceted faces, volume error vs the
-# mesh volume, mesh -> B-rep deviation (relative to the bounding-box
+# mesh volume and (STEP read back) vs the source STEP's, mesh -> B-rep deviation (relative to the bounding-box
 # diagonal), time, and the round trip (PREFIX.roundtrip.txt scored by
 # `cadseg eval` against the ground truth, next to the `cadseg segment` score).
 # usage: bench/brep.sh [BUILD_DIR] [FOLDER...]   (folders: synth real genuine)
@@ -22,8 +22,10 @@ for folder in "${FOLDERS[@]}"; do
   for gt in "$DATA/$folder"/*.gt.txt; do
     name=$(basename "$gt" .gt.txt)
     mesh="$DATA/$folder/$name.stl"
+    cmp=()
+    [ -f "$DATA/$folder/$name.step" ] && cmp=(--compare-step "$DATA/$folder/$name.step")
     t0=$EPOCHREALTIME
-    if ! "$CADSEG" brep "$mesh" -o "$OUT/$name" --quiet --threads 1 2>"$OUT/$name.err"; then
+    if ! "$CADSEG" brep "$mesh" -o "$OUT/$name" --quiet --threads 1 --check "${cmp[@]}" 2>"$OUT/$name.err"; then
       echo "$folder/$name: brep failed: $(cat "$OUT/$name.err")" >&2
       continue
     fi
@@ -43,23 +45,28 @@ for line in open(path):
     t0, t1 = map(float, t.split())
     rows.append((name, t1 - t0, float(diag), json.loads(rt), json.loads(sg), json.load(open(bj))))
 print(f"# {folder}: {len(rows)} models")
-print(f"{'model':12s} {'valid':>5s} {'solid':>5s} {'faces':>6s} {'facet':>6s} {'vol_err':>10s} {'dev/diag':>9s} {'rt_miou':>7s} {'seg_miou':>8s} {'time_s':>7s}")
-ve, dv, ratio = [], [], []
+print(f"{'model':12s} {'valid':>5s} {'solid':>5s} {'faces':>6s} {'facet':>6s} {'vol_err':>10s} {'vs_step':>10s} {'dev/diag':>9s} {'rt_miou':>7s} {'seg_miou':>8s} {'time_s':>7s}")
+ve, vs, dv, ratio = [], [], [], []
 for name, dt, diag, rt, sg, b in rows:
     v = b["volume_rel_error"]
     d = b["mesh_to_brep"]["max"] / diag
+    src = b.get("source_step", {}).get("volume", 0)
+    rb = b["step_readback"]["volume"]
+    w = (rb - src) / src if src and b["solids"] else float("nan")
     if b["solids"]:
         ve.append(abs(v))
+        if src: vs.append(abs(w))
     dv.append(d)
     if sg["seg_miou"] > 0:
         ratio.append(rt["seg_miou"] / sg["seg_miou"])
     print(f"{name[:12]:12s} {int(b['valid']):5d} {b['solids']:5d} {b['faces']:6d} {b['faces_by_type']['faceted']:6d} "
-          f"{v:10.2e} {d:9.2e} {rt['seg_miou']:7.4f} {sg['seg_miou']:8.4f} {dt:7.2f}")
+          f"{v:10.2e} {w:10.2e} {d:9.2e} {rt['seg_miou']:7.4f} {sg['seg_miou']:8.4f} {dt:7.2f}")
 n = len(rows)
 valid = sum(1 for r in rows if r[5]["valid"])
 closed = sum(1 for r in rows if r[5]["closed"])
 solid = sum(1 for r in rows if r[5]["valid"] and r[5]["solids"] and r[5]["closed"])
 print(f"valid {valid}/{n}, mesh closed {closed}/{n}, valid closed solid {solid}/{closed}")
+if vs: print(f"|volume error| of the STEP read back vs the source STEP: median {statistics.median(vs):.2e} max {max(vs):.2e}, within 0.1%: {sum(1 for x in vs if x <= 1e-3)}/{len(vs)}")
 if ve: print(f"|volume error| vs mesh: median {statistics.median(ve):.2e} max {max(ve):.2e}")
 if dv: print(f"mesh->B-rep max/diag: median {statistics.median(dv):.2e} max {max(dv):.2e}")
 if ratio: print(f"round trip seg_miou / segment seg_miou: median {statistics.median(ratio):.4f} min {min(ratio):.4f}")

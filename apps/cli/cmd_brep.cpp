@@ -1,6 +1,7 @@
 // `cadseg brep MESH -o PREFIX`: segment, then rebuild a B-rep on the fitted
 // surfaces (include/cadseg/brep.h). Writes PREFIX.step and PREFIX.brep.json.
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <iostream>
@@ -21,9 +22,15 @@ struct BrepOptions {
   std::string prefix;
   ParamOptions params;
   BrepParams brep;
+  std::string compare_step;
+  bool check = false;
   int threads = 0;
   bool quiet = false;
 } g;
+
+nlohmann::ordered_json stepJson(const StepSolidInfo& s) {
+  return {{"solids", s.solids}, {"faces", s.faces}, {"valid", s.valid}, {"volume", s.volume}};
+}
 
 int runBrep() {
   const auto t0 = std::chrono::steady_clock::now();
@@ -37,9 +44,12 @@ int runBrep() {
   const double t_seg = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const BrepResult r = buildBrep(lm.mesh, seg, g.brep);
   // The JSON is composed before the STEP is written: a failure leaves neither.
-  const std::string json = encodeBrepJson(r);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(encodeBrepJson(r));
+  const StepSolidInfo source = g.compare_step.empty() ? StepSolidInfo{} : readStepSolids(g.compare_step);
   writeBrepStep(r, g.prefix + ".step");
-  writeFileAtomic(g.prefix + ".brep.json", json);
+  if (g.check || !g.compare_step.empty()) j["step_readback"] = stepJson(readStepSolids(g.prefix + ".step"));
+  if (!g.compare_step.empty()) j["source_step"] = stepJson(source);
+  writeFileAtomic(g.prefix + ".brep.json", j.dump(2) + "\n");
   // Round trip: each triangle labelled by the B-rep face its centroid lies on.
   std::string rt;
   for (int32_t l : r.face_of_triangle)
@@ -87,6 +97,13 @@ CommandRegistrar reg{
                      "Relative damping of that projection, for tangent joins (0..1)")
            ->capture_default_str()
            ->check(CLI::Range(0.0, 1.0));
+       c->add_flag("--check", g.check,
+                   "Read PREFIX.step back with OCCT and record its solids, faces, validity and volume in the JSON "
+                   "(step_readback)");
+       c->add_option("--compare-step", g.compare_step,
+                     "A source STEP of the same part: its solids, faces, validity and volume go in the JSON "
+                     "(source_step), next to step_readback")
+           ->check(CLI::ExistingFile);
        c->add_option("--threads", g.threads, "Worker threads of the segmentation (0 = all cores)")
            ->capture_default_str()
            ->check(CLI::NonNegativeNumber);

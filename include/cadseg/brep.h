@@ -20,7 +20,7 @@
 //     without boundary on a closed surface (a whole sphere or torus) gets the
 //     surface's natural bounds;
 //   - freeform regions, regions whose fit OCCT cannot represent (a lemon
-//     torus) and regions whose face fails to build or check are kept as their
+//     torus: major radius < 0) and regions whose face fails to build or check are kept as their
 //     triangles (one planar face per triangle: "faceted"), named in the
 //     warnings; no B-spline surfaces yet;
 //   - edges are shared between faces by construction (no sewing); the faces
@@ -95,6 +95,16 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
 // Writes the B-rep as STEP AP214 to path (through a temporary file renamed
 // into place; nothing is left at path on failure). Throws cadseg::Error.
 void writeBrepStep(const BrepResult& r, const std::string& path);
+// A STEP file read back with OCCT: its solids, BRepCheck validity and
+// volume (BRepGProp). For checking what writeBrepStep wrote, or comparing
+// with a source STEP. Throws cadseg::Error when OCCT cannot read the file.
+struct StepSolidInfo {
+  uint32_t solids = 0, faces = 0;
+  bool valid = false;
+  double volume = 0;
+};
+StepSolidInfo readStepSolids(const std::string& path);
+
 // The PREFIX.brep.json document (see apps/cli/cmd_brep.cpp --help).
 std::string encodeBrepJson(const BrepResult& r);
 

@@ -120,34 +120,49 @@ Round buildRound(const Context& c, const std::vector<uint8_t>& faceted) {
   return r;
 }
 
-// Free edges of a shape: edges used by one face only (seams count twice).
-size_t freeEdges(const TopoDS_Shape& s) {
+// Faces with a free edge (an edge used by one face only; seams are used
+// twice by their face).
+std::vector<TopoDS_Face> facesWithFreeEdges(const TopoDS_Shape& s) {
   TopTools_IndexedDataMapOfShapeListOfShape m;
   TopExp::MapShapesAndAncestors(s, TopAbs_EDGE, TopAbs_FACE, m);
-  size_t n = 0;
-  for (int i = 1; i <= m.Extent(); ++i)
-    if (m(i).Extent() < 2 && !BRep_Tool::Degenerated(TopoDS::Edge(m.FindKey(i)))) {
-      const TopoDS_Face& f = TopoDS::Face(m(i).First());
-      if (!BRep_Tool::IsClosed(TopoDS::Edge(m.FindKey(i)), f)) ++n;
-    }
-  return n;
+  std::vector<TopoDS_Face> out;
+  for (int i = 1; i <= m.Extent(); ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(m.FindKey(i));
+    if (m(i).Extent() >= 2 || BRep_Tool::Degenerated(e)) continue;
+    const TopoDS_Face& f = TopoDS::Face(m(i).First());
+    if (!BRep_Tool::IsClosed(e, f)) out.push_back(f);
+  }
+  return out;
 }
 
 // Shell(s) from the faces; a solid per closed shell when the mesh is closed.
 // Edges are shared by construction; where ShapeFix_Face replaced one (a seam
-// split), sewing at sew_tol joins the copies again.
-TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, double sew_tol,
-                      std::vector<std::string>* warnings) {
+// split), sewing at sew_tol joins the copies again. *open_shells: shells
+// left with free edges; *suspects: the input faces left with free edges after sewing.
+TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, double sew_tol, size_t* open_shells,
+                      std::vector<TopoDS_Face>* suspects) {
   BRep_Builder b;
   TopoDS_Shell shell;
   b.MakeShell(shell);
   for (const TopoDS_Face& f : faces) b.Add(shell, f);
   TopoDS_Shape joined = shell;
-  if (freeEdges(shell) > 0) {
+  *open_shells = 0;
+  suspects->clear();
+  if (!facesWithFreeEdges(shell).empty()) {
     BRepBuilderAPI_Sewing sew(sew_tol);
     for (const TopoDS_Face& f : faces) sew.Add(f);
     sew.Perform();
     joined = sew.SewedShape();
+    // The input faces whose sewn image still has a free edge.
+    const std::vector<TopoDS_Face> still = facesWithFreeEdges(joined);
+    for (const TopoDS_Face& f : faces) {
+      const TopoDS_Shape img = sew.IsModified(f) ? sew.Modified(f) : TopoDS_Shape(f);
+      for (const TopoDS_Face& g : still)
+        if (g.IsSame(img)) {
+          suspects->push_back(f);
+          break;
+        }
+    }
   }
   TopoDS_Shape shells = joined;
   if (joined.ShapeType() == TopAbs_SHELL) {
@@ -161,7 +176,7 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, do
   for (TopExp_Explorer ex(shells, TopAbs_SHELL); ex.More(); ex.Next()) {
     const TopoDS_Shell s = TopoDS::Shell(ex.Current());
     if (!BRep_Tool::IsClosed(s)) {
-      warnings->push_back("a shell of the B-rep is not closed (free edges), kept as a shell");
+      ++*open_shells;
       b.Add(out, s);
       continue;
     }
@@ -173,7 +188,45 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, do
   return out;
 }
 
+void facet(int32_t l, const Segmentation& seg, const std::string& why, std::vector<uint8_t>* faceted,
+           std::vector<std::string>* warnings) {
+  (*faceted)[l] = 1;
+  warnings->push_back("region " + std::to_string(l) + " (" + toString(seg.regions[l].type) + ") kept faceted: " + why);
+}
+
 }  // namespace
+
+// Rounds until every analytic face builds and, on a closed mesh, every shell
+// closes; each round facets at least one more region, so this ends.
+TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
+                       std::vector<std::string>* warnings) {
+  for (;;) {
+    *round = buildRound(ctx, *faceted);
+    for (size_t i = 0; i < round->failed.size(); ++i) facet(round->failed[i], seg, round->why[i], faceted, warnings);
+    if (!round->failed.empty()) continue;
+    size_t open = 0;
+    std::vector<TopoDS_Face> suspects;
+    TopoDS_Shape shape;
+    try {
+      shape = assemble(round->faces, ctx.topo.closed, 10 * ctx.tol, &open, &suspects);
+    } catch (const Standard_Failure& e) {
+      throw Error(std::string("brep: OCCT failed to assemble the faces: ") + e.GetMessageString());
+    }
+    bool more = false;
+    if (open && ctx.topo.closed)
+      for (size_t l = 0; l < round->region_face.size(); ++l)
+        for (const TopoDS_Face& f : suspects)
+          if (!round->region_face[l].IsNull() && f.IsSame(round->region_face[l])) {
+            facet(int32_t(l), seg, "its edges stay free after sewing", faceted, warnings);
+            more = true;
+            break;
+          }
+    if (more) continue;
+    if (open) warnings->push_back(std::to_string(open) + " shell(s) of the B-rep not closed (free edges), kept as shells");
+    return shape;
+  }
+}
+
 }  // namespace brep
 
 namespace {
@@ -222,25 +275,11 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   res.curve_tolerance = params.curve_tolerance > 0 ? params.curve_tolerance : 1e-4 * bounds(mesh).diagonal();
   const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance};
   brep::Round round;
-  for (int attempt = 0;; ++attempt) {
-    round = brep::buildRound(ctx, faceted);
-    if (round.failed.empty() || attempt == 4) break;
-    for (size_t i = 0; i < round.failed.size(); ++i) {
-      faceted[round.failed[i]] = 1;
-      res.warnings.push_back("region " + std::to_string(round.failed[i]) + " (" +
-                             toString(seg.regions[round.failed[i]].type) + ") kept faceted: " + round.why[i]);
-    }
-  }
-  if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
   res.closed = topo.closed;
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
-  TopoDS_Shape shape;
-  try {
-    shape = brep::assemble(round.faces, topo.closed, 10 * res.curve_tolerance, &res.warnings);
-  } catch (const Standard_Failure& e) {
-    throw Error(std::string("brep: OCCT failed to assemble the faces: ") + e.GetMessageString());
-  }
+  const TopoDS_Shape shape = brep::construct(ctx, seg, &faceted, &round, &res.warnings);
+  if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
   res.valid = BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
   for (TopExp_Explorer ex(shape, TopAbs_SHELL); ex.More(); ex.Next()) res.shells++;

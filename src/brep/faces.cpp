@@ -3,6 +3,7 @@
 // triangle).
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <GeomLProp_SLProps.hxx>
@@ -10,7 +11,10 @@
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_Plane.hxx>
 #include <Geom_SphericalSurface.hxx>
+#include <ElSLib.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
+#include <gp_Torus.hxx>
 #include <ShapeFix_Face.hxx>
 #include <Standard_Failure.hxx>
 #include <TopoDS.hxx>
@@ -50,9 +54,17 @@ Handle(Geom_Surface) makeSurface(const Primitive& p, const Vec3& ref) {
       if (!(p.radius > 0)) return nullptr;
       return new Geom_SphericalSurface(gp_Ax3(pnt(p.point), gp_Dir(0, 0, 1)), p.radius);
     case SurfaceType::Torus:
-      // Spindle and lemon tori (minor >= major) stay faceted.
-      if (!(p.radius2 > 0 && p.radius > p.radius2)) return nullptr;
-      return new Geom_ToroidalSurface(gp_Ax3(pnt(p.point), dir(p.axis)), p.radius, p.radius2);
+      // A spindle torus (minor > major) is one too; a lemon (major < 0) is not.
+      if (!(p.radius2 > 0 && p.radius > 0)) return nullptr;
+      {
+        // The tube angle v's seam (v = 0, the outer equator) is where fillet
+        // tori meet their cylinder; a v window centred on the region keeps
+        // every boundary's pcurve on one side of it.
+        const gp_Torus tor(gp_Ax3(pnt(p.point), dir(p.axis)), p.radius, p.radius2);
+        double u = 0, v = 0;
+        ElSLib::Parameters(tor, pnt(ref), u, v);
+        return new Geom_RectangularTrimmedSurface(new Geom_ToroidalSurface(tor), 0, 2 * M_PI, v - M_PI, v + M_PI);
+      }
     case SurfaceType::Freeform: break;
   }
   return nullptr;
@@ -143,6 +155,9 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
       fix.SetMaxTolerance(100 * tol);
       fix.Perform();
       f = fix.Face();
+      // Edge tolerances up to the curves' real distance from the surface.
+      BRepLib::SameParameter(f, tol, Standard_True);
+      BRepLib::UpdateTolerances(f, Standard_True);
     }
     if (flip) f.Reverse();
     if (!BRepCheck_Analyzer(f).IsValid()) {
