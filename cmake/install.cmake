@@ -1,6 +1,6 @@
 # `cmake --install`: the core library, its headers and a CMake package
-# (find_package(cadseg [COMPONENTS synth step]) -> cadseg::cadseg,
-# cadseg::synth, cadseg::step), plus the `cadseg` tool.
+# (find_package(cadseg [COMPONENTS synth step brep]) -> cadseg::cadseg,
+# cadseg::synth, cadseg::step, cadseg::brep), plus the `cadseg` tool.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(CADSEG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cadseg)
@@ -12,6 +12,10 @@ install(EXPORT cadseg-synthTargets NAMESPACE cadseg:: DESTINATION ${CADSEG_CMAKE
 if(TARGET cadseg_step)
   install(TARGETS cadseg_step EXPORT cadseg-stepTargets FILE_SET HEADERS)
   install(EXPORT cadseg-stepTargets NAMESPACE cadseg:: DESTINATION ${CADSEG_CMAKE_DIR})
+endif()
+if(TARGET cadseg_brep)
+  install(TARGETS cadseg_brep EXPORT cadseg-brepTargets FILE_SET HEADERS)
+  install(EXPORT cadseg-brepTargets NAMESPACE cadseg:: DESTINATION ${CADSEG_CMAKE_DIR})
 endif()
 install(TARGETS cadseg_cli)
 
