@@ -1,4 +1,4 @@
-// Least-squares fits of analytic primitives to points (src/typing).
+// Least-squares fits of analytic primitives to points (src/fit).
 //
 // Inputs are points (and for some fits unit normals, same length) in any
 // frame; results are in the same frame. Weights, when given, have the same

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 
 namespace cadseg {
@@ -101,7 +102,11 @@ struct SplitResult {
   std::vector<uint32_t> doubly_curved;  // faces the doubly-curved test made dense, ascending
 };
 
-// mesh must be in the scaled frame (normalized()). Deterministic.
+// mesh must be in the scaled frame (normalized()); fm its face table
+// (faceMetrics(scaled), the pipeline builds it once). Deterministic.
+SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& fm,
+                             const SplitParams& params = {});
+// The same, building the face table (the CLI's split verb, tests).
 SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const SplitParams& params = {});
 
 // The metric alone: m per face and its log (degenerate faces get

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 #include "cadseg/split.h"
 
@@ -14,8 +15,11 @@ namespace cadseg::detail {
 // Distance of the paper's clustering between two clusters given by the log
 // of the sum of their members' m and their sizes: |log mean1 - log mean2|.
 double clusterDistance(double log_sum1, size_t n1, double log_sum2, size_t n2);
-// logMetric with each face's area (as faceArea) in the same pass; area
-// and degenerate may be null.
+// logMetric from the face table (faceMetrics of the scaled mesh): log m per
+// face, degenerate faces (kDegenerateLogM) listed when degenerate is not null.
+void logMetricFromMetrics(const FaceMetrics& fm, std::vector<double>& log_m, std::vector<uint32_t>* degenerate);
+// logMetric with each face's area (faceArea's value); area and degenerate
+// may be null. Builds the face table.
 void logMetricAndArea(const Mesh& scaled, std::vector<double>& log_m, std::vector<double>* area,
                       std::vector<uint32_t>* degenerate);
 // The faces not left out (left_out null: all), sorted by (log m, face id)
@@ -49,8 +53,8 @@ size_t robustDividingIndex(const std::vector<double>& sorted_log_m, const std::v
 size_t otsuDividingIndex(const std::vector<double>& sorted_log_m, const std::vector<double>& weights);
 
 // Faces whose neighbourhood is flat (SplitParams::flat_deg), ascending.
-// normals: the unit face normals of the mesh adj belongs to (faceNormals;
-// zero for a degenerate face).
+// normals: the unit face normals of the mesh adj belongs to (FaceMetrics::
+// normal; zero for a degenerate face).
 std::vector<uint32_t> flatFaces(const std::vector<Vec3>& normals, const Adjacency& adj, const SplitParams& p);
 
 // Faces among `candidate` (one flag per face) whose neighbourhood among the
@@ -60,8 +64,9 @@ std::vector<uint32_t> doublyCurvedFaces(const std::vector<Vec3>& normals, const 
                                         const std::vector<uint8_t>& candidate);
 
 // The doubly-curved criterion on the unit normals n of `faces` (at least 4;
-// fewer: false): their covariance's smallest eigenvalue above
-// p.doubly_curved_ratio times the middle one and above the square of
+// fewer: false): off one Gauss circle (fit::onOneGaussCircle with
+// p.doubly_curved_ratio against the middle eigenvalue of their mean
+// covariance) and that covariance's smallest eigenvalue above the square of
 // sin(p.doubly_curved_min_deg).
 bool offOneGaussCircle(const std::vector<Vec3>& n, const std::vector<uint32_t>& faces, const SplitParams& p);
 

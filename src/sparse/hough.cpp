@@ -27,13 +27,13 @@
 // sampled over and over) is discarded and its seed is not used for bursts
 // again until the next plane; this cannot loop, since seeds run out.
 //
-#include <Eigen/Dense>
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <random>
 #include <unordered_map>
 
+#include "fit/covariance.h"
 #include "sparse/internal.h"
 
 namespace cadseg::sparse_detail {
@@ -251,23 +251,14 @@ std::vector<uint32_t> neighbourhood(const Patches& P, uint32_t s, uint32_t rings
 
 // Least-squares plane n·p = rho through points (unit normals).
 bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho) {
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (const Vec3& p : pts) m += Eigen::Vector3d(p.x, p.y, p.z);
-  m /= double(pts.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : pts) {
-    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - m;
-    C += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  const fit::Covariance cv = fit::covariance(pts, true);
+  const fit::Eigen3 es = fit::eigenSorted(cv);
   // Needs a spread in two directions (not a cluster or an arc too short).
-  if (!(es.eigenvalues()(1) > 1e-6 * pts.size())) return false;
-  const Eigen::Vector3d v = es.eigenvectors().col(0);
-  n = normalized(Vec3{v.x(), v.y(), v.z()});
-  rho = dot(n, Vec3{m.x(), m.y(), m.z()});
+  if (!(es.value[1] > 1e-6 * pts.size())) return false;
+  n = normalized(es.vector[0]);
+  rho = dot(n, cv.mean);
   return norm2(n) > 0 && std::isfinite(rho);
 }
-
 
 std::vector<GaussPlane> houghPlanes(const Patches& P, const SparseParams& prm, const PlaneSink& sink) {
   // Gauss points: the sparse-seeded patches only.

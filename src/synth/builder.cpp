@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "cadseg/error.h"
+#include "fit/basis.h"
 
 namespace cadseg::synth {
 
@@ -59,9 +60,8 @@ Primitive torusPrim(const Vec3& c, const Vec3& axis, double R, double r) {
 void frame(const Vec3& n0, Vec3& u, Vec3& v) {
   const Vec3 n = normalized(n0);
   // Axis-aligned normals get axis-aligned frames (exact 2D coordinates).
-  const Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  u = normalized(cross(helper, n));
-  v = cross(n, u);
+  const fit::PerpendicularPair b = fit::perpendicularPair(n);  // negated: u = helper x n, v = n x u
+  u = -b.e1, v = -b.e2;
 }
 
 std::vector<Vec3> circle(const Vec3& c, const Vec3& u, const Vec3& v, double r, int n, double phase) {

@@ -1,4 +1,4 @@
-// Torus fit (src/typing). Initialisation: the normal lines of a surface of
+// Torus fit (src/fit; beyond the paper: types §5's dense regions). Initialisation: the normal lines of a surface of
 // revolution meet its axis, which is linear in the axis's Plücker
 // coordinates (d, m): n_i·m + (p_i × n_i)·d = 0 — the smallest eigenvector
 // of the 6×6 normal matrix gives the axis. In the meridian half-plane
@@ -12,6 +12,7 @@
 
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
+#include "fit/basis.h"
 
 namespace cadseg {
 
@@ -33,10 +34,12 @@ double torusDistance(const TorusParams& t, const V3& p) {
   return std::hypot(rho - t.R, z) - t.r;
 }
 
-// Any unit vector perpendicular to d, and a second one completing the frame.
+// Any unit vector perpendicular to d, and a second one completing the frame
+// (the shared pair, negated: the orientation this fit was measured with).
 void frame(const V3& d, V3& u, V3& v) {
-  u = (std::abs(d.x()) < 0.9 ? V3::UnitX() : V3::UnitY()).cross(d).normalized();
-  v = d.cross(u);
+  const fit::PerpendicularPair b = fit::perpendicularPair({d.x(), d.y(), d.z()});
+  u = {-b.e1.x, -b.e1.y, -b.e1.z};
+  v = {-b.e2.x, -b.e2.y, -b.e2.z};
 }
 
 TorusParams perturb(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) {

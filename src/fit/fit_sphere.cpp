@@ -1,4 +1,4 @@
-// Sphere fit (src/typing): algebraic init (Kåsa: |p|² = 2 c·p + k, linear
+// Sphere fit (src/fit; beyond the paper): algebraic init (Kåsa: |p|² = 2 c·p + k, linear
 // least squares) then Gauss–Newton on the geometric residuals |p − c| − R.
 // Used to type dense regions (paper §5 output) as spheres.
 #include <Eigen/Dense>

@@ -1,4 +1,4 @@
-// Analytic primitives shared by every stage: names, point-to-surface
+// Analytic primitives shared by every stage (src/fit, beyond the paper): names, point-to-surface
 // distance, surface normal, and fit evaluation (segmentation.h, fit.h).
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include "cadseg/fit.h"
 #include "cadseg/segmentation.h"
+#include "fit/basis.h"
 
 namespace cadseg {
 
@@ -30,10 +31,7 @@ std::optional<SurfaceType> parseSurfaceType(std::string_view s) {
 
 namespace {
 // Any unit vector perpendicular to the unit vector a.
-Vec3 anyPerpendicular(const Vec3& a) {
-  const Vec3 t = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  return normalized(cross(a, t));
-}
+Vec3 anyPerpendicular(const Vec3& a) { return fit::perpendicularPair(a).e1; }
 }  // namespace
 
 double distanceTo(const Primitive& prim, const Vec3& p) {

@@ -1,4 +1,4 @@
-// Least-squares fits of planes, cylinders and cones (used by paper §4 to
+// Least-squares fits of planes, cylinders and cones (src/fit; paper §4 uses them to
 // give each sparse region its parameters; fit.h). Sphere and torus fits
 // live in fit_sphere.cpp / fit_torus.cpp.
 //
@@ -16,20 +16,14 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 #include "cadseg/fit.h"
+#include "fit/basis.h"
+#include "fit/covariance.h"
+#include "fit/lm.h"
 
 namespace cadseg {
 namespace {
-
-using Eigen::Matrix3d;
-using Eigen::MatrixXd;
-using Eigen::Vector3d;
-using Eigen::VectorXd;
-
-Vector3d E(const Vec3& v) { return {v.x, v.y, v.z}; }
-Vec3 V(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const Primitive& p) {
@@ -44,27 +38,9 @@ Vec3 centroid(const std::vector<Vec3>& pts) {
 }
 
 void basis(const Vec3& a, Vec3& e1, Vec3& e2) {
-  const Vec3 t = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  e1 = normalized(cross(a, t));
-  e2 = cross(a, e1);
-}
-
-// Eigenvector of the smallest eigenvalue of sum (x - m)(x - m)^T (m: mean
-// when centre, else zero).
-Vec3 smallestDirection(const std::vector<Vec3>& xs, bool centre, double* ratio = nullptr) {
-  Vector3d m = Vector3d::Zero();
-  if (centre) {
-    for (const Vec3& x : xs) m += E(x);
-    m /= double(xs.size());
-  }
-  Matrix3d C = Matrix3d::Zero();
-  for (const Vec3& x : xs) {
-    const Vector3d d = E(x) - m;
-    C += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
-  if (ratio) *ratio = es.eigenvalues()(2) > 0 ? es.eigenvalues()(0) / es.eigenvalues()(2) : 1.0;
-  return V(es.eigenvectors().col(0));
+  const fit::PerpendicularPair b = fit::perpendicularPair(a);
+  e1 = b.e1;
+  e2 = b.e2;
 }
 
 // Kasa circle fit of 2-D points; false if degenerate.
@@ -89,53 +65,6 @@ bool fitCircle2(const std::vector<double>& u, const std::vector<double>& v, doub
   if (!(r2 > 0) || !std::isfinite(r2)) return false;
   r = std::sqrt(r2);
   return true;
-}
-
-// Levenberg–Marquardt with a forward-difference Jacobian. residual(x, r)
-// fills r (size m). Returns the final x; rebase(x) lets the caller move the
-// parametrisation origin after accepted steps (returns the new x).
-VectorXd levenbergMarquardt(VectorXd x, int m, const std::function<void(const VectorXd&, VectorXd&)>& residual,
-                            const std::function<VectorXd(const VectorXd&)>& rebase, int max_iter = 50) {
-  VectorXd r(m), r2(m);
-  residual(x, r);
-  double cost = r.squaredNorm();
-  double lambda = 1e-3;
-  const int n = int(x.size());
-  MatrixXd J(m, n);
-  for (int it = 0; it < max_iter && cost > 0; ++it) {
-    for (int j = 0; j < n; ++j) {
-      VectorXd xp = x;
-      const double h = 1e-7 * std::max(1.0, std::fabs(x(j)));
-      xp(j) += h;
-      residual(xp, r2);
-      J.col(j) = (r2 - r) / h;
-    }
-    const MatrixXd JtJ = J.transpose() * J;
-    const VectorXd g = J.transpose() * r;
-    bool improved = false;
-    for (int tries = 0; tries < 10; ++tries) {
-      MatrixXd A = JtJ;
-      for (int j = 0; j < n; ++j) A(j, j) += lambda * std::max(JtJ(j, j), 1e-12);
-      const VectorXd dx = A.ldlt().solve(-g);
-      if (!dx.allFinite()) { lambda *= 10; continue; }
-      VectorXd xn = x + dx;
-      residual(xn, r2);
-      const double c2 = r2.squaredNorm();
-      if (std::isfinite(c2) && c2 < cost) {
-        const double rel = (cost - c2) / cost;
-        x = rebase(xn);
-        residual(x, r);
-        cost = r.squaredNorm();
-        lambda = std::max(lambda / 10, 1e-12);
-        improved = true;
-        if (rel < 1e-12 || dx.norm() < 1e-14) return x;
-        break;
-      }
-      lambda *= 10;
-    }
-    if (!improved) break;
-  }
-  return x;
 }
 
 // Deterministic subsample to at most cap points (stride), with normals.
@@ -164,15 +93,14 @@ std::vector<Vec3> axisCandidates(const std::vector<Vec3>& pts, const std::vector
   std::vector<Vec3> c;
   if (norm2(hint) > 0) c.push_back(normalized(hint));
   if (normals.size() == pts.size() && normals.size() >= 3) {
-    const Vec3 a = smallestDirection(normals, centre_normals);
+    // The normal of the normals' Gauss-circle plane (through the origin for
+    // a cylinder's great circle, through their mean for a cone's).
+    const Vec3 a = fit::eigenSorted(fit::covariance(normals, centre_normals)).vector[0];
     if (norm2(a) > 0) c.push_back(a);
   }
   if (c.empty()) {
-    Vector3d m = E(centroid(pts));
-    Matrix3d C = Matrix3d::Zero();
-    for (const Vec3& p : pts) C += (E(p) - m) * (E(p) - m).transpose();
-    Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
-    for (int k = 0; k < 3; ++k) c.push_back(V(es.eigenvectors().col(k)));
+    const fit::Eigen3 es = fit::eigenSorted(fit::covariance(pts, true));
+    for (int k = 0; k < 3; ++k) c.push_back(es.vector[k]);
   }
   return c;
 }
@@ -217,28 +145,17 @@ Vec3 perturbedAxis(const Vec3& a0, const Vec3& e1, const Vec3& e2, double x0, do
 std::optional<FitResult> fitPlane(const std::vector<Vec3>& pts, const std::vector<double>& w) {
   if (pts.size() < 3) return std::nullopt;
   const bool weighted = w.size() == pts.size();
-  Vector3d m = Vector3d::Zero();
-  double ws = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const double wi = weighted ? w[i] : 1.0;
-    m += wi * E(pts[i]);
-    ws += wi;
-  }
-  if (!(ws > 0)) return std::nullopt;
-  m /= ws;
-  Matrix3d C = Matrix3d::Zero();
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const Vector3d d = E(pts[i]) - m;
-    C += (weighted ? w[i] : 1.0) * d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Matrix3d> es(C);
+  const fit::Covariance cv = fit::covariance(pts, true, weighted ? w : std::vector<double>{});
+  if (!(cv.weight > 0)) return std::nullopt;
+  const fit::Eigen3 es = fit::eigenSorted(cv);
   // Undetermined when the points are (nearly) collinear.
-  if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2))) return std::nullopt;
+  if (!(es.value[1] > 1e-12 * es.value[2])) return std::nullopt;
+  const Vec3 m = cv.mean;
   Primitive p;
   p.type = SurfaceType::Plane;
-  p.axis = normalized(V(es.eigenvectors().col(0)));
-  p.offset = dot(p.axis, V(m));
-  p.point = V(m);
+  p.axis = normalized(es.vector[0]);
+  p.offset = dot(p.axis, m);
+  p.point = m;
   if (!finite(p) || norm2(p.axis) == 0) return std::nullopt;
   return evaluateFit(p, pts);
 }
@@ -259,33 +176,30 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
     if (!fitCircle2(u, v, cu, cv, r)) return std::nullopt;
     // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius].
     Vec3 A0 = a0, B1 = e1, B2 = e2, C0 = c0 + e1 * cu + e2 * cv;
-    VectorXd x(5);
-    x << 0, 0, 0, 0, r;
-    auto residual = [&](const VectorXd& p, VectorXd& res) {
-      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
-      const Vec3 c = C0 + B1 * p(2) + B2 * p(3);
+    std::vector<double> x{0, 0, 0, 0, r};
+    auto residual = [&](const std::vector<double>& p, std::vector<double>& res) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
+      const Vec3 c = C0 + B1 * p[2] + B2 * p[3];
       for (size_t i = 0; i < pts.size(); ++i) {
         const Vec3 d = pts[i] - c;
-        res(Eigen::Index(i)) = norm(d - a * dot(d, a)) - p(4);
+        res[i] = norm(d - a * dot(d, a)) - p[4];
       }
     };
-    auto rebase = [&](const VectorXd& p) {
-      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
-      C0 = C0 + B1 * p(2) + B2 * p(3);
+    auto rebase = [&](const std::vector<double>& p) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
+      C0 = C0 + B1 * p[2] + B2 * p[3];
       A0 = a;
       basis(A0, B1, B2);
-      VectorXd q(5);
-      q << 0, 0, 0, 0, p(4);
-      return q;
+      return std::vector<double>{0, 0, 0, 0, p[4]};
     };
-    x = levenbergMarquardt(x, int(pts.size()), residual, rebase);
+    x = fit::levenbergMarquardt(x, pts.size(), residual, rebase);
     Primitive pr;
     pr.type = SurfaceType::Cylinder;
-    pr.axis = perturbedAxis(A0, B1, B2, x(0), x(1));
-    const Vec3 c = C0 + B1 * x(2) + B2 * x(3);
+    pr.axis = perturbedAxis(A0, B1, B2, x[0], x[1]);
+    const Vec3 c = C0 + B1 * x[2] + B2 * x[3];
     // Axis point: the foot of the data centroid on the axis.
     pr.point = c + pr.axis * dot(c0 - c, pr.axis);
-    pr.radius = std::fabs(x(4));
+    pr.radius = std::fabs(x[4]);
     if (!finite(pr) || norm2(pr.axis) == 0 || !(pr.radius > 0)) return std::nullopt;
     return AxisFit{evaluateFit(pr, pts_in), pr.radius};
   };
@@ -323,30 +237,27 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
     if (!std::isfinite(t) || !std::isfinite(r0)) t = 0, r0 = r;
     Vec3 A0 = a0, B1 = e1, B2 = e2;
     // x = [axis tilt (2), centre offset (2), radius at centre r0, slope t].
-    VectorXd x(6);
-    x << 0, 0, 0, 0, r0, t;
-    auto residual = [&](const VectorXd& p, VectorXd& res) {
-      const Vec3 a = perturbedAxis(A0, B1, B2, p(0), p(1));
-      const Vec3 c = C0 + B1 * p(2) + B2 * p(3);
-      const double cs = 1.0 / std::sqrt(1.0 + p(5) * p(5));
+    std::vector<double> x{0, 0, 0, 0, r0, t};
+    auto residual = [&](const std::vector<double>& p, std::vector<double>& res) {
+      const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
+      const Vec3 c = C0 + B1 * p[2] + B2 * p[3];
+      const double cs = 1.0 / std::sqrt(1.0 + p[5] * p[5]);
       for (size_t i = 0; i < pts.size(); ++i) {
         const Vec3 d = pts[i] - c;
         const double h = dot(d, a);
-        res(Eigen::Index(i)) = (norm(d - a * h) - (p(4) + p(5) * h)) * cs;
+        res[i] = (norm(d - a * h) - (p[4] + p[5] * h)) * cs;
       }
     };
-    auto rebase = [&](const VectorXd& p) {
-      A0 = perturbedAxis(A0, B1, B2, p(0), p(1));
-      C0 = C0 + B1 * p(2) + B2 * p(3);
+    auto rebase = [&](const std::vector<double>& p) {
+      A0 = perturbedAxis(A0, B1, B2, p[0], p[1]);
+      C0 = C0 + B1 * p[2] + B2 * p[3];
       basis(A0, B1, B2);
-      VectorXd q(6);
-      q << 0, 0, 0, 0, p(4), p(5);
-      return q;
+      return std::vector<double>{0, 0, 0, 0, p[4], p[5]};
     };
-    x = levenbergMarquardt(x, int(pts.size()), residual, rebase);
-    const Vec3 a = perturbedAxis(A0, B1, B2, x(0), x(1));
-    const Vec3 c = C0 + B1 * x(2) + B2 * x(3);
-    const double r0f = x(4), tf = x(5);
+    x = fit::levenbergMarquardt(x, pts.size(), residual, rebase);
+    const Vec3 a = perturbedAxis(A0, B1, B2, x[0], x[1]);
+    const Vec3 c = C0 + B1 * x[2] + B2 * x[3];
+    const double r0f = x[4], tf = x[5];
     // A cone needs a real slope; a zero slope is a cylinder (undetermined apex).
     if (!(std::fabs(tf) > 1e-9) || !std::isfinite(tf) || !std::isfinite(r0f)) return std::nullopt;
     Primitive pr;
