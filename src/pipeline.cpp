@@ -10,6 +10,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/fit.h"
 
 namespace cadseg {
@@ -69,12 +70,13 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
 
   Normalization nz;
   const Mesh s = normalized(mesh, &nz);
+  const FaceMetrics fm = faceMetrics(s);  // once, for §3 and §4
   const Adjacency adj = buildAdjacency(s);
 
   // §3: sparse / dense.
   report("split", 0.0);
   auto t0 = std::chrono::steady_clock::now();
-  const SplitResult split = splitSparseDense(s, adj, params.split);
+  const SplitResult split = splitSparseDense(s, adj, fm, params.split);
   out.stats.T_c = seconds(t0);
   out.dense = split.dense;
   // The dense region §4 leaves to §5: the dense side, less the
@@ -91,7 +93,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   // Fits inside run on TBB; --threads bounds them (as for typing below).
   tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
   SparseResult sparse;
-  arena.execute([&] { sparse = segmentSparse(s, adj, to_dense, params.sparse); });
+  arena.execute([&] { sparse = segmentSparse(s, adj, fm, to_dense, params.sparse); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
 

@@ -21,11 +21,13 @@ struct FitResult {
 
 std::optional<FitResult> fitPlane(const std::vector<Vec3>& pts, const std::vector<double>& w = {});
 // axis_hint: an initial axis (e.g. from the Gauss map), or zero to estimate
-// from normals.
+// from normals. The refinement runs on a stride subsample of at most
+// max_points points (>= 6; SparseParams::fit_max_points); rms and max_dev
+// are over all points.
 std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
-                                     const Vec3& axis_hint = {});
+                                     const Vec3& axis_hint = {}, size_t max_points = 400);
 std::optional<FitResult> fitCone(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
-                                 const Vec3& axis_hint = {});
+                                 const Vec3& axis_hint = {}, size_t max_points = 400);
 std::optional<FitResult> fitSphere(const std::vector<Vec3>& pts);
 std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals);
 

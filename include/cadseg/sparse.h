@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 #include "cadseg/segmentation.h"
 
@@ -40,9 +41,20 @@ struct SparseParams {
   uint32_t local_rings = 4;
   uint32_t local_burst = 2000;
   uint32_t local_focus = 8;        // repeats of a burst that found a circle (hough.cpp)
+  // A burst is repeated when its leading accumulator point gained at least
+  // focus_min_share of the burst's samples (fraction, (0, 1]) and
+  // focus_gain times the mean gain per distinct triple (> 0).
+  double focus_min_share = 0.05;
+  double focus_gain = 3.0;
   uint32_t seedless_samples = 2000;  // the cap once no burst seed is left
-  // cadseg: refit an accepted plane by least squares to its active points.
+  // cadseg: refit an accepted plane by least squares to its active points
+  // (within on_plane_dist, then again within refine_band times it; (0, 1]).
   bool refine_plane = true;
+  double refine_band = 0.25;
+  // A least-squares Gauss plane (refine_plane, recover_curved) needs its
+  // normals' covariance's middle eigenvalue above gauss_plane_min_spread
+  // times their count (a spread in two directions, not an arc too short).
+  double gauss_plane_min_spread = 1e-6;
   uint32_t local_max_patches = 64;
   uint32_t local_max_degree = 16;
   // §4.3
@@ -76,6 +88,21 @@ struct SparseParams {
   //   recover_seed_patches adjacent patches, largest first.
   uint32_t recover_min_patches = 3;
   uint32_t recover_seed_patches = 10;
+  // Failed seed sets per chain before it is given up: at most
+  // max(recover_max_failed, chain patches / recover_failed_share) (>= 1).
+  uint32_t recover_max_failed = 32;
+  uint32_t recover_failed_share = 4;
+  // A group's check (type_by_fit / verify_curved) fits at most check_rounds
+  // times (>= 1), dropping the patches off the surface each time; the group
+  // is no surface when fewer than keep_share (fraction, (0, 1]) of its
+  // patches lie on the fit. The cylinder/cone/plane choice uses the
+  // tolerance max(fit_abs_tol, type_tol_scale * fit_rel_tol * box
+  // diagonal). The cylinder and cone fits run on at most fit_max_points
+  // points (a stride subsample; RMS on all; >= 6).
+  uint32_t check_rounds = 4;
+  double keep_share = 0.5;
+  double type_tol_scale = 0.1;
+  uint32_t fit_max_points = 400;
   // A curved group needs at least this many distinct vertices to be fitted
   // (two triangles, 4 vertices, always fit a cylinder).
   uint32_t min_fit_vertices = 6;
@@ -127,7 +154,11 @@ struct SparseResult {
   size_t recovered = 0;            // curved regions found by recover_curved
 };
 
-// scaled: the mesh in the §3 frame; dense: per-face flag from §3.
+// scaled: the mesh in the §3 frame; fm: its face table (faceMetrics(scaled),
+// built once by the pipeline); dense: per-face flag from §3.
+SparseResult segmentSparse(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& fm,
+                           const std::vector<uint8_t>& dense, const SparseParams& params = {});
+// The same, building the face table (tests, bench).
 SparseResult segmentSparse(const Mesh& scaled, const Adjacency& adj, const std::vector<uint8_t>& dense,
                            const SparseParams& params = {});
 

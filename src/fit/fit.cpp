@@ -84,8 +84,6 @@ void subsample(const std::vector<Vec3>& pts, const std::vector<Vec3>& nrm, size_
   }
 }
 
-constexpr size_t kMaxFitPoints = 400;  // LM runs on a stride subsample; rms on all points
-
 // Initial axis candidates: hint, normals' Gauss-map plane, else the three
 // principal directions of the points.
 std::vector<Vec3> axisCandidates(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, const Vec3& hint,
@@ -161,10 +159,10 @@ std::optional<FitResult> fitPlane(const std::vector<Vec3>& pts, const std::vecto
 }
 
 std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std::vector<Vec3>& normals_in,
-                                     const Vec3& axis_hint) {
+                                     const Vec3& axis_hint, size_t max_points) {
   if (pts_in.size() < 5) return std::nullopt;
   std::vector<Vec3> pts, normals;
-  subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
+  subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
@@ -208,10 +206,10 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
 }
 
 std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vector<Vec3>& normals_in,
-                                 const Vec3& axis_hint) {
+                                 const Vec3& axis_hint, size_t max_points) {
   if (pts_in.size() < 6) return std::nullopt;
   std::vector<Vec3> pts, normals;
-  subsample(pts_in, normals_in, kMaxFitPoints, pts, normals);
+  subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {

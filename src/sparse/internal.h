@@ -1,7 +1,5 @@
 // Internals shared by the §4 sparse-region files (not public API).
 #pragma once
-#include "mesh/union_find.h"
-#include <numeric>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -46,8 +44,9 @@ struct GaussPlane {
 // nullopt for all of plane.points (the paper).
 using PlaneSink = std::function<std::optional<std::vector<uint32_t>>(const GaussPlane& plane, uint32_t index)>;
 // Least-squares plane n·p = rho through unit normals; false when they do
-// not spread in two directions.
-bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho);
+// not spread in two directions (the covariance's middle eigenvalue at most
+// min_spread times their count: SparseParams::gauss_plane_min_spread).
+bool fitGaussPlane(const std::vector<Vec3>& pts, Vec3& n, double& rho, double min_spread);
 
 std::vector<GaussPlane> houghPlanes(const Patches& patches, const SparseParams& p, const PlaneSink& sink = {});
 

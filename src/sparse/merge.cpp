@@ -24,6 +24,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "mesh/union_find.h"
 #include "sparse/internal.h"
 
 namespace cadseg::sparse_detail {

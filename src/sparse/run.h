@@ -1,0 +1,70 @@
+// Internal: the state of one §4 run (src/sparse/sparse.cpp drives it;
+// recover.cpp and regions.cpp hold its later steps). Not public API.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "cadseg/face_metrics.h"
+#include "cadseg/fit.h"
+#include "sparse/internal.h"
+
+namespace cadseg::sparse_detail {
+
+// A curved group's type and fit (Freeform: none).
+struct Typed {
+  SurfaceType type = SurfaceType::Freeform;
+  FitResult fit;
+};
+
+class SparseRun {
+ public:
+  SparseRun(const Mesh& mesh, const Adjacency& adj, const FaceMetrics& fm, const std::vector<uint8_t>& dense,
+            const SparseParams& prm);
+  SparseResult run();
+
+ private:
+  // Unique vertices of faces (ascending face order of first use) and, for
+  // each, the normal of the first face using it.
+  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm);
+  std::vector<uint32_t> facesOf(const std::vector<uint32_t>& patches) const;
+  Typed typeCurved(const std::vector<uint32_t>& faces, const GaussPlane& g);
+  double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim);
+  bool growGroup(std::vector<uint32_t>& members, const Primitive& prim);
+  bool checkGroup(CurvedGroup& g);
+  std::optional<std::vector<uint32_t>> onPlane(const GaussPlane& gp, uint32_t index);
+  // recover.cpp
+  void recoverCurved(uint32_t num_planes);
+  bool tryGroup(const std::vector<uint32_t>& members, uint32_t num_planes);
+  void recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes);
+  // regions.cpp
+  struct Cand {
+    SurfaceType type;
+    std::vector<uint32_t> faces;
+  };
+  std::vector<uint8_t> planePatches() const;
+  void addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std::vector<Cand>& cands);
+  std::optional<FitResult> fitRegion(SurfaceType type, const std::vector<uint32_t>& faces, const Vec3& hint);
+  void growRegions(const std::vector<Primitive>& prims, std::vector<Cand>& cands);
+  void buildRegions();
+
+  const Mesh& mesh_;
+  const Adjacency& adj_;
+  const FaceMetrics& fm_;
+  const std::vector<uint8_t>& dense_;
+  const SparseParams& prm_;
+  const Patches P_;
+  std::vector<uint32_t> vmark_;  // scratch, per vertex
+  uint32_t stamp_ = 0;
+  const GaussPlane* current_ = nullptr;  // the circle whose groups are checked
+  bool check_axis_ = true;  // off for recovered chains (their Gauss plane is only a hint)
+  std::vector<uint8_t> curved_;    // per patch: in a curved group
+  std::vector<uint32_t> in_group_;  // per patch: stamp of growGroup
+  uint32_t group_stamp_ = 0;
+  std::vector<CurvedGroup> groups_;
+  std::vector<uint32_t> rem_, seen_;  // recoverChain's stamps, per patch
+  uint32_t rem_stamp_ = 0, seed_stamp_ = 0;
+  SparseResult res_;
+};
+
+}  // namespace cadseg::sparse_detail
