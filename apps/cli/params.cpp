@@ -91,6 +91,16 @@ void visitParams(P& p, V&& v) {
   v("sparse", "grow_angle_deg", nullptr, p.sparse.grow_angle_deg, "cadseg §4: growth normal tolerance (degrees)");
   v("sparse", "fit_abs_tol", nullptr, p.sparse.fit_abs_tol, "cadseg §4: on-surface tolerance, absolute (scaled mesh)");
   v("sparse", "fit_rel_tol", nullptr, p.sparse.fit_rel_tol, "cadseg §4: on-surface tolerance relative to the face or patch size");
+  v("sparse", "focus_min_share", nullptr, p.sparse.focus_min_share, "cadseg §4.2: a burst is repeated when its top point gained this share of it");
+  v("sparse", "focus_gain", nullptr, p.sparse.focus_gain, "cadseg §4.2: ... and this many times the mean gain per triple");
+  v("sparse", "refine_band", nullptr, p.sparse.refine_band, "cadseg §4.2: second refinement band, times on_plane_dist");
+  v("sparse", "gauss_plane_min_spread", nullptr, p.sparse.gauss_plane_min_spread, "cadseg §4: least-squares Gauss plane needs this spread per normal");
+  v("sparse", "recover_max_failed", nullptr, p.sparse.recover_max_failed, "cadseg §4: failed seed sets before a chain is given up (at least)");
+  v("sparse", "recover_failed_share", nullptr, p.sparse.recover_failed_share, "cadseg §4: ... or chain patches divided by this");
+  v("sparse", "check_rounds", nullptr, p.sparse.check_rounds, "cadseg §4: fits per curved-group check");
+  v("sparse", "keep_share", nullptr, p.sparse.keep_share, "cadseg §4: share of a group's patches that must lie on its fit");
+  v("sparse", "type_tol_scale", nullptr, p.sparse.type_tol_scale, "cadseg §4: typing tolerance, times fit_rel_tol times the box diagonal");
+  v("sparse", "fit_max_points", nullptr, p.sparse.fit_max_points, "cadseg §4: points the cylinder/cone refinement runs on (stride subsample)");
   v("curvature", "lift_centroid", nullptr, p.curvature.lift_centroid, "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
   v("meanshift", "max_seeds", nullptr, p.meanshift.max_seeds, "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
   v("meanshift", "seed_cell", nullptr, p.meanshift.seed_cell, "cadseg §5.2: bin size in bandwidths");

@@ -1,0 +1,49 @@
+// Paper §4.1 (src/sparse/patches.cpp): planar patches of analytic solids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
+#include "cadseg/synth.h"
+#include "sparse/internal.h"
+
+namespace cadseg {
+namespace {
+
+sparse_detail::Patches patchesOf(const Mesh& m, const SparseParams& p = {}) {
+  const FaceMetrics fm = faceMetrics(m);
+  return sparse_detail::buildPatches(m, buildAdjacency(m), std::vector<uint8_t>(m.numFaces(), 0), fm.normal,
+                                     fm.area, p);
+}
+
+TEST(Patches, BoxHasSixFacesOfTwoTriangles) {
+  const Fixture f = box(40, 30, 20);
+  const sparse_detail::Patches P = patchesOf(f.mesh);
+  ASSERT_EQ(P.size(), 6u);
+  EXPECT_EQ(P.num_sparse, 6u);
+  double area = 0;
+  for (size_t q = 0; q < P.size(); ++q) {
+    EXPECT_EQ(P.faces[q].size(), 2u);
+    EXPECT_EQ(P.nbrs[q].size(), 4u);  // every box face touches four others
+    EXPECT_NEAR(std::fabs(P.normal[q].x) + std::fabs(P.normal[q].y) + std::fabs(P.normal[q].z), 1.0, 1e-12);
+    area += P.area[q];
+  }
+  EXPECT_NEAR(area, 2 * (40 * 30 + 40 * 20 + 30 * 20), 1e-9);
+  for (size_t fc = 0; fc < f.mesh.numFaces(); ++fc) EXPECT_GE(P.patch_of_face[fc], 0);
+}
+
+TEST(Patches, PrismSidesAreOnePatchEachAndDenseFacesStayOut) {
+  const Fixture f = prism(8, 20, 30);
+  EXPECT_EQ(patchesOf(f.mesh).size(), 10u);  // 8 sides + 2 caps
+  SparseParams p;
+  p.dense_patches = false;
+  const FaceMetrics fm = faceMetrics(f.mesh);
+  std::vector<uint8_t> dense(f.mesh.numFaces(), 1);
+  const sparse_detail::Patches none =
+      sparse_detail::buildPatches(f.mesh, buildAdjacency(f.mesh), dense, fm.normal, fm.area, p);
+  EXPECT_EQ(none.size(), 0u);
+}
+
+}  // namespace
+}  // namespace cadseg
