@@ -14,7 +14,7 @@ namespace cadseg {
 enum class SplitRule {
   Paper,   // §3 exactly: agglomerative clustering of the sorted list to two clusters
   Robust,  // cadseg default: flat-neighbourhood faces sparse, Otsu on the others' sorted log m, then
-           // doubly curved faces above the line dense (split.cpp)
+           // doubly curved faces above the line dense (src/cluster/robust_rule.cpp)
 };
 
 struct SplitParams {

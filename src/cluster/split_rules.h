@@ -43,7 +43,7 @@ size_t paperDividingIndexChain(const std::vector<double>& sorted_log_m);
 // O(n log n) exact greedy with an indexed heap.
 size_t paperDividingIndexHeap(const std::vector<double>& sorted_log_m);
 
-// cadseg's robust rule (documented in split.cpp). sorted_log_m ascending;
+// cadseg's robust rule (documented in robust_rule.cpp). sorted_log_m ascending;
 // weights (same size, >= 0) are the faces' areas in the same order.
 size_t robustDividingIndex(const std::vector<double>& sorted_log_m, const std::vector<double>& weights);
 

@@ -53,6 +53,34 @@ TorusParams perturb(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) 
   return o;
 }
 
+// The axis from the normal lines (Plücker): false when undetermined.
+// q: the points in the scaled frame; d: unit axis; axis_point on it.
+bool axisFromNormalLines(const std::vector<V3>& q, const std::vector<Vec3>& normals, V3& d, V3& axis_point) {
+  const size_t n = q.size();
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  size_t used = 0;
+  for (size_t i = 0; i < n; ++i) {
+    V3 nn(normals[i].x, normals[i].y, normals[i].z);
+    const double len = nn.norm();
+    if (!(len > 0)) continue;
+    nn /= len;
+    Eigen::Matrix<double, 6, 1> row;
+    row << q[i].cross(nn), nn;  // · (d, m) = (p × n)·d + n·m
+    M += row * row.transpose();
+    ++used;
+  }
+  if (used < 7) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(M);
+  if (es.info() != Eigen::Success) return false;
+  const Eigen::Matrix<double, 6, 1> sol = es.eigenvectors().col(0);
+  d = sol.head<3>();
+  const V3 m = sol.tail<3>();
+  if (!(d.norm() > 1e-9)) return false;
+  axis_point = d.cross(m) / d.squaredNorm();
+  d.normalize();
+  return true;
+}
+
 }  // namespace
 
 std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals) {
@@ -75,28 +103,8 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
     q[i] = {v.x, v.y, v.z};
   }
 
-  // Axis from the normal lines (Plücker).
-  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-  size_t used = 0;
-  for (size_t i = 0; i < n; ++i) {
-    V3 nn(normals[i].x, normals[i].y, normals[i].z);
-    const double len = nn.norm();
-    if (!(len > 0)) continue;
-    nn /= len;
-    Eigen::Matrix<double, 6, 1> row;
-    row << q[i].cross(nn), nn;  // · (d, m) = (p × n)·d + n·m
-    M += row * row.transpose();
-    ++used;
-  }
-  if (used < 7) return std::nullopt;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(M);
-  if (es.info() != Eigen::Success) return std::nullopt;
-  const Eigen::Matrix<double, 6, 1> sol = es.eigenvectors().col(0);
-  V3 d = sol.head<3>();
-  const V3 m = sol.tail<3>();
-  if (!(d.norm() > 1e-9)) return std::nullopt;
-  const V3 axis_point = d.cross(m) / d.squaredNorm();
-  d.normalize();
+  V3 d, axis_point;
+  if (!axisFromNormalLines(q, normals, d, axis_point)) return std::nullopt;
 
   // Meridian circle fit: (ρ − R)² + (z − z0)² = r²  →  ρ² + z² = 2Rρ + 2 z0 z + k.
   Eigen::MatrixXd A(n, 3);

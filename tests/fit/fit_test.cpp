@@ -1,4 +1,4 @@
-// Primitive fits (src/typing/fit.cpp) and distances (primitive.cpp) on exact
+// Primitive fits (src/fit/fit.cpp) and distances (primitive.cpp) on exact
 // synthetic points, with and without noise.
 #include <gtest/gtest.h>
 
