@@ -1,5 +1,9 @@
-// Beyond the paper: the one Levenberg–Marquardt solver behind the cylinder,
-// cone, sphere and torus fits (src/fit), with one damping policy.
+// Beyond the paper: the Levenberg–Marquardt solver of src/fit, with one
+// damping policy. The cylinder and cone fits use it; the sphere and torus
+// fits (fit_sphere.cpp, fit_torus.cpp) still run their own loops (damping
+// J^T J (1 + λ), λ x 0.3): moving them onto this one, with either damping for
+// all three, made a real/ model's seg_miou worse by more than 0.01 and the
+// real/ mean lower (bench/compare.py on bench/quality.sh), so it waits.
 #pragma once
 #include <functional>
 #include <vector>
