@@ -173,6 +173,21 @@ void sparseParams(List& l) {
   l.deg(F(sparse, grow_angle_deg), {}, "cadseg §4: growth normal tolerance");
   l.real(F(sparse, fit_abs_tol), {}, {}, 0, 1, "scaled length", "cadseg §4: on-surface tolerance, absolute (scaled mesh)");
   l.real(F(sparse, fit_rel_tol), {}, {}, 0, 1, {}, "cadseg §4: on-surface tolerance relative to the face or patch size");
+  l.real(F(sparse, focus_min_share), {}, {}, 0, 1, {},
+         "cadseg §4.2: a burst is repeated when its top point gained this share of it");
+  l.pos(F(sparse, focus_gain), {}, {}, 1e6, {}, "cadseg §4.2: ... and this many times the mean gain per triple");
+  l.pos(F(sparse, refine_band), {}, {}, 1, "on_plane_dist", "cadseg §4.2: second refinement band, times on_plane_dist");
+  l.real(F(sparse, gauss_plane_min_spread), {}, {}, 0, 1, {},
+         "cadseg §4: least-squares Gauss plane needs this spread per normal");
+  l.count(F(sparse, recover_max_failed), {}, 0, kCount, "seed sets",
+          "cadseg §4: failed seed sets before a chain is given up (at least)");
+  l.count(F(sparse, recover_failed_share), {}, 1, kCount, {}, "cadseg §4: ... or chain patches divided by this");
+  l.count(F(sparse, check_rounds), {}, 1, 1000, "fits", "cadseg §4: fits per curved-group check");
+  l.pos(F(sparse, keep_share), {}, {}, 1, {}, "cadseg §4: share of a group's patches that must lie on its fit");
+  l.pos(F(sparse, type_tol_scale), {}, {}, 1e6, {},
+        "cadseg §4: typing tolerance, times fit_rel_tol times the box diagonal");
+  l.count(F(sparse, fit_max_points), {}, 8, kCount, "points",
+          "cadseg §4: points the cylinder/cone refinement runs on (stride subsample)");
 }
 
 void denseParams(List& l) {

@@ -74,7 +74,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   // §3: sparse / dense.
   report("split");
   auto t0 = std::chrono::steady_clock::now();
-  const SplitResult split = splitSparseDense(s, adj, params.split);
+  const SplitResult split = splitSparseDense(s, adj, metrics, params.split);
   out.stats.T_c = seconds(t0);
   out.dense = split.dense;
   // The dense region §4 leaves to §5: the dense side, less the
@@ -93,7 +93,7 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   SparseResult sparse;
   SparseParams sp = params.sparse;
   sp.monitor = pm;
-  arena.execute([&] { sparse = segmentSparse(s, adj, to_dense, sp); });
+  arena.execute([&] { sparse = segmentSparse(s, adj, metrics, to_dense, sp); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
 
