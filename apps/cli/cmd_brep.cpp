@@ -39,7 +39,7 @@ int runBrep() {
   requireOutputFolder(g.prefix);
   const LoadedMesh lm = loadMesh(g.in);
   ProgressBar bar(!g.quiet && lm.mesh.numFaces() > 20000);
-  const Segmentation seg = segment(lm.mesh, params, [&](const char* s, double f) { bar.update(s, f); });
+  const Segmentation seg = segment(lm.mesh, params, [&](std::string_view s, double f) { return bar.update(s, f); });
   bar.finish();
   const double t_seg = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const BrepResult r = buildBrep(lm.mesh, seg, g.brep);
