@@ -9,7 +9,7 @@ if(NOT TARGET cadseg_brep)
 endif()
 add_executable(cadseg_tests ${CADSEG_TEST_SOURCES})
 target_include_directories(cadseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${HTTPLIB_INCLUDE_DIR})
-target_link_libraries(cadseg_tests PRIVATE cadseg cadseg_synth GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(cadseg_tests PRIVATE cadseg cadseg_synth Eigen3::Eigen GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt
                       ${HTTPLIB_LIBRARY})  # tests/cli/test_cli_view.cpp: the viewer's HTTP API
 if(TARGET cadseg_step)
   # tests/step builds its analytic STEP fixtures with OCCT itself.

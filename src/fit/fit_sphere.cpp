@@ -1,10 +1,11 @@
 // Sphere fit (src/fit; beyond the paper): algebraic init (Kåsa: |p|² = 2 c·p + k, linear
-// least squares) then Gauss–Newton on the geometric residuals |p − c| − R.
+// least squares) then Levenberg–Marquardt (fit/lm.h) on the geometric residuals |p − c| − R.
 // Used to type dense regions (paper §5 output) as spheres.
 #include <Eigen/Dense>
 #include <cmath>
 
 #include "cadseg/fit.h"
+#include "fit/lm.h"
 
 namespace cadseg {
 
@@ -60,45 +61,38 @@ std::optional<FitResult> fitSphere(const std::vector<Vec3>& pts) {
     const Vec3 v = (pts[i] - mean) / scale;
     q[i] = {v.x, v.y, v.z};
   }
-  auto cost = [&](const Eigen::Vector3d& cc, double RR) {
+  // x = (c, R); damping as measured (fit/lm.h, Scaled).
+  fit::LmProblem<4> P;
+  P.cost = [&](const std::vector<double>& y) {
+    const Eigen::Vector3d cc(y[0], y[1], y[2]);
     double s = 0;
-    for (const auto& p : q) s += std::pow((p - cc).norm() - RR, 2);
+    for (const auto& p : q) s += std::pow((p - cc).norm() - y[3], 2);
     return s;
   };
-  double f = cost(c, R);
-  double lambda = 1e-3;
-  for (int it = 0; it < 50; ++it) {
-    Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d Jtr = Eigen::Vector4d::Zero();
+  P.normal = [&](const std::vector<double>& y, fit::LmProblem<4>::Matrix& JtJ, fit::LmProblem<4>::Vector& g) {
+    const Eigen::Vector3d cc(y[0], y[1], y[2]);
+    Eigen::Matrix4d N = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
     for (const auto& p : q) {
-      const Eigen::Vector3d d = p - c;
+      const Eigen::Vector3d d = p - cc;
       const double len = d.norm();
       if (!(len > 0)) continue;
       Eigen::Vector4d J;
       J << -d / len, -1.0;
-      const double r = len - R;
-      JtJ += J * J.transpose();
-      Jtr += J * r;
+      N += J * J.transpose();
+      rhs += J * (len - y[3]);
     }
-    Eigen::Matrix4d Aug = JtJ;
-    Aug.diagonal() *= (1 + lambda);
-    const Eigen::Vector4d step = -Aug.ldlt().solve(Jtr);
-    if (!step.allFinite()) break;
-    const Eigen::Vector3d nc = c + step.head<3>();
-    const double nR = R + step(3);
-    const double nf = cost(nc, nR);
-    if (nf < f) {
-      c = nc;
-      R = nR;
-      const bool done = f - nf <= 1e-15 * (1 + f);
-      f = nf;
-      lambda = std::max(lambda * 0.3, 1e-12);
-      if (done || step.norm() < 1e-12) break;
-    } else {
-      lambda *= 10;
-      if (lambda > 1e12) break;
-    }
-  }
+    JtJ = N;
+    g = rhs;
+  };
+  fit::LmOptions o;
+  o.damping = fit::LmDamping::Scaled;
+  o.max_iter = 50;
+  o.rel_tol = 1e-15;
+  o.step_tol = 1e-12;
+  const std::vector<double> sol = fit::lmMinimize(P, {c.x(), c.y(), c.z(), R}, o);
+  c = Eigen::Vector3d(sol[0], sol[1], sol[2]);
+  R = sol[3];
   if (!(R > 0) || !c.allFinite()) return std::nullopt;
   FitResult res;
   res.prim.type = SurfaceType::Sphere;

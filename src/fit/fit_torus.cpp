@@ -13,6 +13,7 @@
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
 #include "fit/basis.h"
+#include "fit/lm.h"
 
 namespace cadseg {
 
@@ -123,49 +124,53 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
   if (!(r2 > 0) || !x.allFinite()) return std::nullopt;
   TorusParams t{axis_point + x(1) * d, d, x(0), std::sqrt(r2)};
 
-  auto cost = [&](const TorusParams& tt) {
+  // x = (c, d, R, r); steps in 7 local parameters (perturb); damping as
+  // measured (fit/lm.h, Scaled).
+  auto unpack = [](const std::vector<double>& y) {
+    return TorusParams{V3(y[0], y[1], y[2]), V3(y[3], y[4], y[5]), y[6], y[7]};
+  };
+  auto pack = [](const TorusParams& tt) {
+    return std::vector<double>{tt.c.x(), tt.c.y(), tt.c.z(), tt.d.x(), tt.d.y(), tt.d.z(), tt.R, tt.r};
+  };
+  fit::LmProblem<7> P;
+  P.cost = [&](const std::vector<double>& y) {
+    const TorusParams tt = unpack(y);
     double s = 0;
     for (const auto& p : q) s += std::pow(torusDistance(tt, p), 2);
     return s;
   };
-  double f = cost(t);
-  double lambda = 1e-3;
-  const double h = 1e-7;
-  for (int it = 0; it < 100 && std::isfinite(f); ++it) {
+  P.normal = [&](const std::vector<double>& y, fit::LmProblem<7>::Matrix& JtJ, fit::LmProblem<7>::Vector& g) {
     // Forward-difference Jacobian of the residuals in the 7 local parameters.
-    Eigen::Matrix<double, 7, 7> JtJ = Eigen::Matrix<double, 7, 7>::Zero();
-    Eigen::Matrix<double, 7, 1> Jtr = Eigen::Matrix<double, 7, 1>::Zero();
+    const TorusParams tt = unpack(y);
+    const double h = 1e-7;
+    Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
     std::array<TorusParams, 7> tp;
     for (int k = 0; k < 7; ++k) {
       Eigen::Matrix<double, 7, 1> e = Eigen::Matrix<double, 7, 1>::Zero();
       e(k) = h;
-      tp[k] = perturb(t, e);
+      tp[k] = perturb(tt, e);
     }
     for (const auto& p : q) {
-      const double r0 = torusDistance(t, p);
+      const double r0 = torusDistance(tt, p);
       Eigen::Matrix<double, 7, 1> J;
       for (int k = 0; k < 7; ++k) J(k) = (torusDistance(tp[k], p) - r0) / h;
-      JtJ += J * J.transpose();
-      Jtr += J * r0;
+      N += J * J.transpose();
+      rhs += J * r0;
     }
-    Eigen::Matrix<double, 7, 7> Aug = JtJ;
-    Aug.diagonal() *= (1 + lambda);
-    Aug.diagonal().array() += 1e-15;
-    const Eigen::Matrix<double, 7, 1> step = -Aug.ldlt().solve(Jtr);
-    if (!step.allFinite()) break;
-    const TorusParams nt = perturb(t, step);
-    const double nf = cost(nt);
-    if (nf < f) {
-      const bool done = f - nf <= 1e-14 * (1 + f);
-      t = nt;
-      f = nf;
-      lambda = std::max(lambda * 0.3, 1e-12);
-      if (done || step.norm() < 1e-12) break;
-    } else {
-      lambda *= 10;
-      if (lambda > 1e12) break;
-    }
-  }
+    JtJ = N;
+    g = rhs;
+  };
+  P.retract = [&](const std::vector<double>& y, const fit::LmProblem<7>::Vector& dx) {
+    return pack(perturb(unpack(y), dx));
+  };
+  fit::LmOptions o;
+  o.damping = fit::LmDamping::Scaled;
+  o.max_iter = 100;
+  o.rel_tol = 1e-14;
+  o.step_tol = 1e-12;
+  o.diag_add = 1e-15;
+  t = unpack(fit::lmMinimize(P, pack(t), o));
   // R < 0: the inner (lemon) sheet of a spindle torus (r > |R|), as CAD
   // systems model domed screw heads; the distance and normal formulas hold
   // with the sign. |R| >= r with R < 0 is no surface at all.

@@ -1,47 +1,76 @@
-// Beyond the paper: the Levenberg–Marquardt solver of src/fit, with one
-// damping policy. The cylinder and cone fits use it; the sphere and torus
-// fits (fit_sphere.cpp, fit_torus.cpp) still run their own loops (damping
-// J^T J (1 + λ), λ x 0.3): moving them onto this one, with either damping for
-// all three, made a real/ model's seg_miou worse by more than 0.01 and the
-// real/ mean lower (bench/compare.py on bench/quality.sh), so it waits.
+// Beyond the paper: the one Levenberg–Marquardt solver of src/fit. Every
+// geometric refinement (cylinder, cone, sphere, torus) runs this loop; a fit
+// picks one of two damping policies (LmDamping). Using one policy for all
+// fits was measured (bench/compare.py on bench/quality.sh): either policy
+// for all three made a real/ model's seg_miou worse by more than 0.01, so
+// each fit keeps the policy it was measured with.
 #pragma once
+#include <Eigen/Dense>
 #include <functional>
 #include <vector>
 
 namespace cadseg::fit {
 
-// The damping policy and stopping rules (defaults: the policy every fit
-// uses). Each iteration computes the Jacobian J once and tries up to
-// max_tries steps dx solving (J^T J + λ D) dx = -J^T r, D the diagonal of
-// J^T J with each entry at least diag_floor (Marquardt's scaling: the step
-// does not depend on the parameters' units). A step that lowers the cost
-// sum r^2 is taken and λ is divided by lambda_down (not below lambda_min);
-// a step that does not, or is not finite, grows λ by lambda_up.
-struct LmOptions {
-  int max_iter = 50;           // Jacobian evaluations, >= 1
-  int max_tries = 10;          // steps tried per iteration, >= 1
-  double lambda0 = 1e-3;       // λ at the start, > 0
-  double lambda_down = 10.0;   // λ divisor after a taken step, > 1
-  double lambda_up = 10.0;     // λ factor after a refused step, > 1
-  double lambda_min = 1e-12;   // λ never below this
-  double diag_floor = 1e-12;   // smallest entry of D
-  double rel_tol = 1e-12;      // stop when a taken step lowers the cost by less than this fraction
-  double step_tol = 1e-14;     // or when it is shorter than this (Euclidean, parameter units)
-  double diff_step = 1e-7;     // forward-difference step: diff_step * max(1, |x_j|)
+enum class LmDamping {
+  // Marquardt's additive scaling: solve (J^T J + λ D) dx = -J^T r, D the
+  // diagonal of J^T J with each entry at least diag_floor. A taken step
+  // divides λ by 10 (not below 1e-12); a refused or non-finite step
+  // multiplies it by 10 and is retried, up to max_tries per Jacobian;
+  // max_iter counts Jacobians. Stops when a taken step lowers the cost by
+  // less than rel_tol of it. (Cylinder, cone.)
+  Additive,
+  // Multiplicative scaling: the diagonal of J^T J times (1 + λ), plus
+  // diag_add. A taken step multiplies λ by 0.3 (not below 1e-12); a refused
+  // one multiplies it by 10 and ends the run above 1e12; a non-finite step
+  // ends it. max_iter counts tried steps. Stops when a taken step lowers the
+  // cost by at most rel_tol (1 + cost). (Sphere, torus.)
+  Scaled,
 };
+
+struct LmOptions {
+  LmDamping damping = LmDamping::Additive;
+  int max_iter = 50;          // see LmDamping, >= 1
+  int max_tries = 10;         // Additive: steps tried per Jacobian, >= 1
+  double lambda0 = 1e-3;      // λ at the start, > 0
+  double diag_floor = 1e-12;  // Additive: smallest entry of D
+  double diag_add = 0;        // Scaled: added to the damped diagonal
+  double rel_tol = 1e-12;     // the stop rule's relative decrease (see LmDamping)
+  double step_tol = 1e-14;    // also stop when a taken step is shorter than this (Euclidean)
+  double diff_step = 1e-7;    // forward differences: step diff_step * max(1, |x_j|)
+};
+
+// A least-squares problem over parameters x (any representation) with N
+// local step directions (Eigen::Dynamic, or a fixed count: the sphere's 4
+// and the torus's 7 use Eigen's fixed-size factorisation, as measured).
+template <int N = Eigen::Dynamic>
+struct LmProblem {
+  using Matrix = Eigen::Matrix<double, N, N>;
+  using Vector = Eigen::Matrix<double, N, 1>;
+  // Sum of squared residuals at x.
+  std::function<double(const std::vector<double>& x)> cost;
+  // The normal equations at x: JtJ (N x N) and g = J^T r (N).
+  std::function<void(const std::vector<double>& x, Matrix& JtJ, Vector& g)> normal;
+  // x moved by the step dx; empty: x + dx (x then has N entries).
+  std::function<std::vector<double>(const std::vector<double>& x, const Vector& dx)> retract;
+  // Optional re-parametrisation after each taken step: the parameters that
+  // describe the same model in a new local frame (e.g. an axis tilt folded
+  // into the axis, tilt reset to zero).
+  std::function<std::vector<double>(const std::vector<double>& x)> rebase;
+};
+
+// Minimises problem.cost from x0; returns the last taken x (x0 when no step
+// lowered the cost). Deterministic. Instantiated for N = Dynamic, 4 and 7.
+template <int N>
+std::vector<double> lmMinimize(const LmProblem<N>& problem, std::vector<double> x0, const LmOptions& options = {});
 
 // r(x) fills res (m entries) for parameters x.
 using LmResidual = std::function<void(const std::vector<double>& x, std::vector<double>& res)>;
 // Optional analytic Jacobian: fills jac (m rows of n entries, row-major) at x.
 using LmJacobian = std::function<void(const std::vector<double>& x, std::vector<double>& jac)>;
-// Optional re-parametrisation after each taken step: returns the parameters
-// that describe the same model in a new local frame (e.g. an axis tilt
-// folded into the axis, tilt reset to zero).
 using LmRebase = std::function<std::vector<double>(const std::vector<double>& x)>;
 
-// Minimises sum r(x)^2 from x0 (n = x0.size() parameters, m residuals);
-// returns the last taken x (x0 when no step lowered the cost). Forward
-// differences when jacobian is empty. Deterministic.
+// lmMinimize on residuals: cost = |r(x)|^2, J from jacobian or forward
+// differences (n = x0.size() parameters, m residuals).
 std::vector<double> levenbergMarquardt(std::vector<double> x0, size_t m, const LmResidual& residual,
                                        const LmRebase& rebase = {}, const LmJacobian& jacobian = {},
                                        const LmOptions& options = {});

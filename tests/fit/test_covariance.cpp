@@ -27,7 +27,7 @@ TEST(Covariance, KnownMomentsAndAscendingEigenpairs) {
   // The 8 corners of a box with half-edges 1, 2, 3 about (5, -1, 2).
   std::vector<Vec3> pts;
   for (int i = 0; i < 8; ++i)
-    pts.push_back({5 + (i & 1 ? 1 : -1), -1 + (i & 2 ? 2 : -2), 2 + (i & 4 ? 3 : -3)});
+    pts.push_back({5.0 + (i & 1 ? 1 : -1), -1.0 + (i & 2 ? 2 : -2), 2.0 + (i & 4 ? 3 : -3)});
   const fit::Covariance c = fit::covariance(pts, true);
   EXPECT_EQ(c.mean, (Vec3{5, -1, 2}));
   EXPECT_EQ(c.weight, 8.0);

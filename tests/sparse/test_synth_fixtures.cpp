@@ -145,7 +145,7 @@ TEST(SparseSynth, ScalePlateThousandHoles) {
   EXPECT_EQ(count(x.r, SurfaceType::Cone), 200u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   // The time bar holds for optimised builds; sanitizers slow code 2-10x.
-  if (!test::sanitized()) EXPECT_LT(x.seconds, 1.0);
+  if (!test::sanitized()) { EXPECT_LT(x.seconds, 1.0); }
 }
 
 TEST(SparseSynth, ThreeHundredAxes) {
@@ -154,7 +154,7 @@ TEST(SparseSynth, ThreeHundredAxes) {
   EXPECT_EQ(count(x.r, SurfaceType::Cylinder), 300u);
   EXPECT_DOUBLE_EQ(analyticMiou(fx, x.r.region_of_face), 1.0);
   // The time bar holds for optimised builds; sanitizers slow code 2-10x.
-  if (!test::sanitized()) EXPECT_LT(x.seconds, 1.0);
+  if (!test::sanitized()) { EXPECT_LT(x.seconds, 1.0); }
 }
 
 TEST(SparseSynth, DeterministicAndSeedIndependent) {

@@ -22,7 +22,7 @@ std::vector<Region> mergeBrepFaces(const Fixture& fx, const TypingParams& p) {
   for (size_t i = 0; i < rs.size(); ++i) {
     EXPECT_EQ(rig.st->result[i].id, i);
     EXPECT_EQ(rig.st->rof[rig.st->result[i].faces[0]], int32_t(i));
-    if (i > 0) EXPECT_LT(rig.st->result[i - 1].faces[0], rig.st->result[i].faces[0]);
+    if (i > 0) { EXPECT_LT(rig.st->result[i - 1].faces[0], rig.st->result[i].faces[0]); }
   }
   return rs;
 }

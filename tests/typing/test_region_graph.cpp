@@ -36,7 +36,7 @@ TEST(RegionGraph, BoxBoundariesAreTheTwelveEdgesAtRightAngles) {
   for (size_t i = 0; i < bs.size(); ++i) {
     EXPECT_LT(bs[i].a, bs[i].c);
     EXPECT_NEAR(bs[i].turn, M_PI / 2, 1e-9);
-    if (i > 0) EXPECT_LE(bs[i - 1].neg_len, bs[i].neg_len);  // longest first
+    if (i > 0) { EXPECT_LE(bs[i - 1].neg_len, bs[i].neg_len); }  // longest first
     total -= bs[i].neg_len;
   }
   // Scaled frame: edges 1, 0.75, 0.5, four of each.

@@ -18,7 +18,7 @@ TEST(TypingTypeRegion, EachSegmentOfACylinderTypesAsItself) {
     const Region r = typeFaces(s, fm, faces, {});
     EXPECT_EQ(r.type, fx.segment_prim[g].type) << g;
     EXPECT_EQ(r.faces, faces);
-    if (r.type == SurfaceType::Cylinder) EXPECT_NEAR(r.fit.radius, 0.5, 1e-6);
+    if (r.type == SurfaceType::Cylinder) { EXPECT_NEAR(r.fit.radius, 0.5, 1e-6); }
   }
 }
 
