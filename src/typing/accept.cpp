@@ -2,6 +2,8 @@
 // tolerances, facet normals, facet spans, coaxiality.
 #include "typing/accept.h"
 
+#include "fit/basis.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,16 +23,9 @@ bool planeNormalsAgree(const FaceMetrics& fm, const std::vector<uint32_t>& faces
   return true;
 }
 
-void perpendicularBasis(const Vec3& axis, Vec3& e1, Vec3& e2) {
-  const Vec3 t = std::fabs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  e1 = normalized(cross(axis, t));
-  e2 = cross(axis, e1);
-}
-
 double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr) {
   if (pr.type != SurfaceType::Cylinder && pr.type != SurfaceType::Cone) return 0;
-  Vec3 e1, e2;
-  perpendicularBasis(normalized(pr.axis), e1, e2);
+  const auto [e1, e2] = fit::perpendicularPair(normalized(pr.axis));
   double worst = 0;
   for (uint32_t f : faces) {
     double th[3];

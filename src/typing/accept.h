@@ -16,8 +16,6 @@ bool accepts(const FitResult& f, double tol, const TypingParams& p);
 // Every face normal within max_deg (degrees) of n, either orientation;
 // zero-area faces are skipped.
 bool planeNormalsAgree(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Vec3& n, double max_deg);
-// Two unit vectors e1, e2 with (axis, e1, e2) orthonormal (axis unit).
-void perpendicularBasis(const Vec3& axis, Vec3& e1, Vec3& e2);
 // Largest angle (degrees) a face's vertices span around a cylinder's or
 // cone's axis; 0 for other types.
 double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr);

@@ -13,10 +13,10 @@
 #include <cmath>
 #include <unordered_map>
 
-#include <Eigen/Dense>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "fit/covariance.h"
 #include "typing/accept.h"
 #include "typing/passes.h"
 #include "typing/sample.h"
@@ -29,21 +29,8 @@ namespace {
 // one circle of the Gauss sphere): the normal covariance's smallest
 // eigenvalue is at most ratio times its largest.
 bool developable(const FaceMetrics& fm, const std::vector<uint32_t>& faces, double ratio) {
-  Eigen::Vector3d mu = Eigen::Vector3d::Zero();
-  for (uint32_t f : faces) {
-    const Vec3& nf = fm.normal[f];
-    mu += Eigen::Vector3d(nf.x, nf.y, nf.z);
-  }
-  mu /= double(faces.size());
-  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-  for (uint32_t f : faces) {
-    const Vec3& nf = fm.normal[f];
-    const Eigen::Vector3d d = Eigen::Vector3d(nf.x, nf.y, nf.z) - mu;
-    c += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(c);
-  return !(es.eigenvalues()(0) > ratio * es.eigenvalues()(2));
+  const fit::Covariance c = fit::covariance(fm.normal, faces, true);
+  return fit::onOneGaussCircle(fit::eigenvaluesSorted(c, fit::EigenMethod::ClosedForm), ratio, 2);
 }
 
 // The search in one region; faces are addressed by their index in it.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "fit/basis.h"
 #include "typing/accept.h"
 #include "typing/passes.h"
 
@@ -25,8 +26,7 @@ void linkAroundEdge(const Context& cx, uint32_t e, std::vector<std::vector<uint3
   uint32_t lo = t0[h0 % 3], hi = t0[(h0 % 3 + 1) % 3];
   if (lo > hi) std::swap(lo, hi);
   const Vec3 d = normalized(m.positions[hi] - m.positions[lo]);
-  Vec3 e1, e2;
-  perpendicularBasis(d, e1, e2);
+  const auto [e1, e2] = fit::perpendicularPair(d);
   std::vector<std::pair<double, uint32_t>> around;  // (angle, face)
   std::vector<int> towards(k, 0);                    // +1: inside lies at larger angles
   for (uint32_t i = 0; i < k; ++i) {

@@ -79,18 +79,6 @@ TEST(TypingAccept, CoaxialWithinTheAngleAndDistance) {
   EXPECT_FALSE(rowLike(b));
 }
 
-TEST(TypingAccept, PerpendicularBasisIsOrthonormal) {
-  for (const Vec3 axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, normalized(Vec3{1, 2, 3})}) {
-    Vec3 e1, e2;
-    perpendicularBasis(axis, e1, e2);
-    EXPECT_NEAR(norm(e1), 1, 1e-12);
-    EXPECT_NEAR(norm(e2), 1, 1e-12);
-    EXPECT_NEAR(dot(e1, axis), 0, 1e-12);
-    EXPECT_NEAR(dot(e2, axis), 0, 1e-12);
-    EXPECT_NEAR(dot(e1, e2), 0, 1e-12);
-  }
-}
-
 TEST(TypingAccept, AcceptsBoundsRmsAndLargestDeviation) {
   TypingParams p;
   p.max_dev_factor = 4;
