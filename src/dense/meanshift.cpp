@@ -68,6 +68,21 @@ std::vector<std::array<double, 4>> seedPoints(const std::vector<Vec3>& P, const 
   return seeds;
 }
 
+// Replaces pts by its distinct values (ascending); index_of[i]: the
+// position of the original pts[i] among them.
+void distinctModes(std::vector<std::array<double, 4>>& pts, std::vector<uint32_t>& index_of) {
+  std::vector<uint32_t> order(pts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<uint32_t>(i);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return pts[a] < pts[b] || (pts[a] == pts[b] && a < b); });
+  std::vector<std::array<double, 4>> out;
+  index_of.resize(pts.size());
+  for (uint32_t i : order) {
+    if (out.empty() || !(out.back() == pts[i])) out.push_back(pts[i]);
+    index_of[i] = static_cast<uint32_t>(out.size() - 1);
+  }
+  pts = std::move(out);
+}
+
 }  // namespace
 
 MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
@@ -120,16 +135,23 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
   res.iterations = *std::max_element(iters.begin(), iters.end());
 
   // Group coinciding modes: scaled so both tolerances become mode_merge.
+  // Trajectories mostly end on bit-identical modes (thousands of seeds, tens
+  // of distinct modes); identical modes are linked at distance 0, so the
+  // neighbour queries run on the distinct ones only: same components.
   std::vector<std::array<double, 4>> scaled(modes.size());
   for (size_t s = 0; s < modes.size(); ++s)
     scaled[s] = {modes[s][0] / h_g, modes[s][1] / h_g, modes[s][2] / h_g, modes[s][3] / h_c};
-  UnionFind uf(modes.size());
+  // (mode_merge 0 links nothing, not even identical modes: kept as it was.)
+  std::vector<uint32_t> distinct_of(scaled.size());  // per seed: its mode's index in scaled
+  for (size_t s = 0; s < scaled.size(); ++s) distinct_of[s] = static_cast<uint32_t>(s);
+  if (params.mode_merge > 0) distinctModes(scaled, distinct_of);
+  UnionFind uf(scaled.size());
   {
     const dense::PointIndex<4> index(scaled);
     const double m = params.mode_merge;
-    // Neighbour queries in parallel (each seed's list by index); the unions
-    // after, in seed order. (The components do not depend on that order.)
-    std::vector<std::vector<uint32_t>> links(modes.size());
+    // Neighbour queries in parallel (each mode's list by index); the unions
+    // after, in mode order. (The components do not depend on that order.)
+    std::vector<std::vector<uint32_t>> links(scaled.size());
     auto query = [&](const tbb::blocked_range<size_t>& range) {
       std::vector<uint32_t> hits;
       for (size_t s = range.begin(); s < range.end(); ++s) {
@@ -143,15 +165,15 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
         }
       }
     };
-    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, modes.size(), 256), query); });
-    for (size_t s = 0; s < modes.size(); ++s)
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, scaled.size(), 256), query); });
+    for (size_t s = 0; s < scaled.size(); ++s)
       for (uint32_t t : links[s]) uf.unite(static_cast<uint32_t>(s), t);
   }
   // Number clusters by first point.
-  std::vector<int32_t> label_of_root(modes.size(), -1);
+  std::vector<int32_t> label_of_root(scaled.size(), -1);
   int32_t next = 0;
   for (size_t i = 0; i < n; ++i) {
-    const uint32_t root = uf.find(seed_of[i]);
+    const uint32_t root = uf.find(distinct_of[seed_of[i]]);
     if (label_of_root[root] < 0) label_of_root[root] = next++;
     res.cluster[i] = label_of_root[root];
   }

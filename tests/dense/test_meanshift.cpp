@@ -151,3 +151,21 @@ TEST(DenseMeanShift, RejectsBadInput) {
   EXPECT_THROW(meanShift({{0, 0, 0}}, {NAN}, 1, 1), Error);
   EXPECT_TRUE(meanShift({}, {}, 1, 1).cluster.empty());
 }
+
+TEST(DenseMeanShift, IdenticalModesAreOneClusterUnlessModeMergeIsZero) {
+  // Two far patches of 3 stacked copies: every trajectory of a patch ends on
+  // one bit-identical mode (the patch centre). mode_merge > 0 joins them (one
+  // cluster per patch, numbered by first point); 0 joins nothing, so every
+  // point keeps its own cluster, as before identical modes were grouped.
+  std::vector<Vec3> P;
+  std::vector<double> c;
+  for (int copy = 0; copy < 3; ++copy) addPatch(P, c, 0.0, 0.2, 4, 1.0);
+  for (int copy = 0; copy < 3; ++copy) addPatch(P, c, 5.0, 0.2, 4, 1.0);
+  const auto r = meanShift(P, c, 1.0, 0.5, {});
+  ASSERT_EQ(r.num_clusters, 2u);
+  for (size_t i = 0; i < P.size(); ++i) EXPECT_EQ(r.cluster[i], i < 48 ? 0 : 1);
+  MeanShiftParams none;
+  none.mode_merge = 0;
+  const auto z = meanShift(P, c, 1.0, 0.5, none);
+  EXPECT_EQ(z.num_clusters, P.size());
+}
