@@ -91,7 +91,8 @@ void splitParams(List& l) {
   l.add(F(split, log_m_threshold), ParamType::OptionalReal, "--split-log-m", {}, std::numeric_limits<double>::lowest(),
         std::numeric_limits<double>::max(), {},
         "§3 manual dividing line (paper Fig. 9): natural log of m in the scaled mesh; faces below it are dense "
-        "(none = the rule decides)");
+        "(none = the rule decides; a value replaces the rule's line only, the robust rule's flat and doubly-curved "
+        "tests still apply)");
   l.boolean(F(split, no_split), "--no-split", "Skip §3: Algorithm 1 (§4) on the whole mesh, as the paper's Fig. 10");
   l.choice(F(curvature, method), "--curvature-method", {"exact", "paper"},
            "§5.1 A_in: exact (default: solid angle of the clipped mesh) or paper (80 spherical triangles refined)");

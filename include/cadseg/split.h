@@ -83,7 +83,9 @@ struct SplitParams {
   uint32_t doubly_curved_plane_faces = 4;
   double doubly_curved_plane_deg = 0.02;
   // Manual dividing line (paper Fig. 9): natural log of m in the scaled
-  // mesh; faces with log m below it are dense. Overrides the rule.
+  // mesh; faces with log m below it are dense. Replaces the rule's line
+  // only: the robust rule's flat and doubly-curved tests still apply, so the
+  // rule's own value given here gives the automatic split.
   std::optional<double> log_m_threshold;
   // Skip the split: every face is sparse (paper Fig. 10, Algorithm 1 alone).
   bool no_split = false;

@@ -50,10 +50,8 @@ void checkParams(const SplitParams& p) {
 std::vector<uint32_t> drawLine(const FaceMetrics& fm, const Adjacency& adj, const SplitParams& p,
                                const std::vector<double>& sorted, SplitResult& r) {
   std::vector<uint32_t> flat;
-  if (p.log_m_threshold) {
-    r.threshold_log_m = *p.log_m_threshold;
-  } else if (p.rule == SplitRule::Paper) {
-    r.threshold_log_m = thresholdAt(sorted, paperDividingIndex(sorted));
+  if (p.rule == SplitRule::Paper) {
+    r.threshold_log_m = p.log_m_threshold ? *p.log_m_threshold : thresholdAt(sorted, paperDividingIndex(sorted));
   } else {
     // Faces with a flat neighbourhood are planes whatever their m; the
     // line is drawn among the others (curved strips against blends).
@@ -65,8 +63,10 @@ std::vector<uint32_t> drawLine(const FaceMetrics& fm, const Adjacency& adj, cons
       for (size_t i = 0; i < sorted.size(); ++i)
         if (!is_flat[r.order[i]]) curved.push_back(sorted[i]);
     }
+    // A manual value moves the Otsu line only: the flat and doubly-curved
+    // tests stay, so the automatic value given by hand gives the automatic split.
     const std::vector<double>& v = curved.size() >= 2 ? curved : sorted;
-    r.threshold_log_m = thresholdAt(v, detail::robustDividingIndex(v, {}));
+    r.threshold_log_m = p.log_m_threshold ? *p.log_m_threshold : thresholdAt(v, detail::robustDividingIndex(v, {}));
   }
   r.threshold_index =
       static_cast<size_t>(std::lower_bound(sorted.begin(), sorted.end(), r.threshold_log_m) - sorted.begin());
@@ -172,7 +172,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Fac
   // with large triangles. The walk stays on the sparse side so that a
   // cylinder strip ending at a (dense) fillet torus keeps its own circle.
   // Candidates: the clustered faces above the line, less the flat ones.
-  if (!p.log_m_threshold && p.rule == SplitRule::Robust && p.doubly_curved_ratio > 0) {
+  if (p.rule == SplitRule::Robust && p.doubly_curved_ratio > 0) {
     std::vector<uint8_t> sparse_curved(nf, 0);
     for (size_t i = r.threshold_index; i < r.order.size(); ++i) sparse_curved[r.order[i]] = 1;
     for (uint32_t f : flat) sparse_curved[f] = 0;

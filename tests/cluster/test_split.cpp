@@ -9,6 +9,7 @@
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cadseg/split.h"
+#include "cadseg/synth.h"
 #include "cadseg/weld.h"
 #include "cluster/split_rules.h"
 
@@ -130,4 +131,29 @@ TEST(Split, DegenerateFaceTakesNeighboursSide) {
     EXPECT_EQ(r.dense.back(), 1);
     for (double v : r.log_m) EXPECT_TRUE(std::isfinite(v));
   }
+}
+
+// A manual line moves the robust rule's Otsu line only: the rule's own
+// value given by hand gives the automatic split (flat and doubly-curved
+// tests included), on every catalogue part.
+TEST(Split, ManualLineAtTheAutomaticValueGivesTheAutomaticSplit) {
+  size_t flat_parts = 0, doubly_parts = 0;
+  for (const FixtureEntry& e : fixtureCatalog()) {
+    if (e.name == "plate_1m") continue;  // a benchmark, 1M triangles
+    const Mesh s = normalized(e.make().mesh);
+    const Adjacency adj = buildAdjacency(s);
+    SplitParams p;
+    const SplitResult a = splitSparseDense(s, adj, p);
+    p.log_m_threshold = a.threshold_log_m;
+    const SplitResult m = splitSparseDense(s, adj, p);
+    EXPECT_EQ(m.dense, a.dense) << e.name;
+    EXPECT_EQ(m.threshold_index, a.threshold_index) << e.name;
+    EXPECT_EQ(m.flat_sparse, a.flat_sparse) << e.name;
+    EXPECT_EQ(m.doubly_curved, a.doubly_curved) << e.name;
+    flat_parts += a.flat_sparse > 0;
+    doubly_parts += !a.doubly_curved.empty();
+  }
+  // The extra tests did change some parts' split, so the check has teeth.
+  EXPECT_GT(flat_parts, 0u);
+  EXPECT_GT(doubly_parts, 0u);
 }
