@@ -103,6 +103,22 @@ std::vector<Vec3> axisCandidates(const std::vector<Vec3>& pts, const std::vector
   return c;
 }
 
+// The points projected on the plane through c0 across axis a0 (frame
+// e1, e2) and the circle fitted there (centre cu, cv; radius r): the start
+// of the cylinder and cone fits. nullopt when no circle fits.
+struct CrossSection {
+  Vec3 e1, e2;
+  double cu, cv, r;
+};
+std::optional<CrossSection> crossSection(const std::vector<Vec3>& pts, const Vec3& c0, const Vec3& a0) {
+  CrossSection cs;
+  basis(a0, cs.e1, cs.e2);
+  std::vector<double> u(pts.size()), v(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, cs.e1), v[i] = dot(pts[i] - c0, cs.e2);
+  if (!fitCircle2(u, v, cs.cu, cs.cv, cs.r)) return std::nullopt;
+  return cs;
+}
+
 // One axis candidate's fit and the scale of its "exact already" test.
 struct AxisFit {
   FitResult fit;
@@ -166,12 +182,9 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
-    Vec3 e1, e2;
-    basis(a0, e1, e2);
-    std::vector<double> u(pts.size()), v(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
-    double cu, cv, r;
-    if (!fitCircle2(u, v, cu, cv, r)) return std::nullopt;
+    const std::optional<CrossSection> section = crossSection(pts, c0, a0);
+    if (!section) return std::nullopt;
+    const auto& [e1, e2, cu, cv, r] = *section;
     // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius].
     Vec3 A0 = a0, B1 = e1, B2 = e2, C0 = c0 + e1 * cu + e2 * cv;
     std::vector<double> x{0, 0, 0, 0, r};
@@ -213,12 +226,9 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
   const Vec3 c0 = centroid(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
-    Vec3 e1, e2;
-    basis(a0, e1, e2);
-    std::vector<double> u(pts.size()), v(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) u[i] = dot(pts[i] - c0, e1), v[i] = dot(pts[i] - c0, e2);
-    double cu, cv, r;
-    if (!fitCircle2(u, v, cu, cv, r)) return std::nullopt;
+    const std::optional<CrossSection> section = crossSection(pts, c0, a0);
+    if (!section) return std::nullopt;
+    const auto& [e1, e2, cu, cv, r] = *section;
     Vec3 C0 = c0 + e1 * cu + e2 * cv;
     // Linear fit of radial distance d against height h: d = r0 + t h.
     double sh = 0, sd = 0, shh = 0, shd = 0;
