@@ -1,17 +1,17 @@
 // `cadseg segment MESH -o PREFIX`: the whole method (paper §3 -> §4 -> §5 and
 // typing). Writes PREFIX.pred.txt, PREFIX.json, PREFIX.ply [, PREFIX.obj].
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
-#include "cadseg/version.h"
+#include "cadseg/report.h"
 #include "cli.h"
 #include "params.h"
 #include "progress.h"
@@ -27,24 +27,6 @@ struct SegmentOptions {
   bool quiet = false;
   bool obj = false;
 } g;
-
-nlohmann::ordered_json vec(const Vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
-
-nlohmann::ordered_json fitJson(const Region& r) {
-  nlohmann::ordered_json j;
-  const Primitive& p = r.fit;
-  switch (r.type) {
-    case SurfaceType::Plane: j = {{"normal", vec(p.axis)}, {"d", p.offset}}; break;
-    case SurfaceType::Cylinder: j = {{"axis_point", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"radius", p.radius}}; break;
-    case SurfaceType::Cone: j = {{"apex", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"half_angle", p.angle}}; break;
-    case SurfaceType::Sphere: j = {{"center", vec(p.point)}, {"radius", p.radius}}; break;
-    case SurfaceType::Torus:
-      j = {{"center", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"major", p.radius}, {"minor", p.radius2}};
-      break;
-    default: j = nlohmann::ordered_json::object(); break;
-  }
-  return j;
-}
 
 int runSegment() {
   const auto t_start = std::chrono::steady_clock::now();
@@ -63,57 +45,23 @@ int runSegment() {
   bar.finish();
 
   // Compose every output in memory first; each is then written atomically.
-  std::string pred;
-  pred.reserve(lm.mesh.numFaces() * 12);
-  for (size_t f = 0; f < lm.mesh.numFaces(); ++f) {
-    const int32_t r = seg.region_of_face[f];
-    pred += std::to_string(r);
-    pred += ' ';
-    pred += r >= 0 ? toString(seg.regions[r].type) : "freeform";
-    pred += '\n';
-  }
-  std::vector<uint8_t> rgb(3 * lm.mesh.numFaces());
-  for (size_t f = 0; f < lm.mesh.numFaces(); ++f) {
-    const auto c = regionColor(seg.region_of_face[f]);
-    std::copy(c.begin(), c.end(), rgb.begin() + 3 * f);
-  }
-  nlohmann::ordered_json j;
-  j["cadseg_version"] = version();
-  j["input"] = {{"file", fs::path(g.in.path).filename().string()},
-                {"format", lm.format},
-                {"triangles", info.triangles},
-                {"vertices", info.vertices},
-                {"boundary_edges", info.boundary_edges},
-                {"non_manifold_edges", info.non_manifold_edges},
-                {"degenerate_triangles", info.degenerate_triangles},
-                {"components", info.components},
-                {"total_area", info.total_area},
-                {"bbox", {{"min", vec(info.box.min)}, {"max", vec(info.box.max)}}}};
-  j["parameters"] = paramsJson(params);
+  const std::string pred = encodePredictions(seg);
+  const std::vector<uint8_t> rgb = regionFaceColors(seg);
+  ReportInput ri;
+  ri.file = fs::path(g.in.path).filename().string();
+  ri.format = lm.format;
+  ri.info = info;
+  ri.read_seconds = t_read;
+  ri.threads = g.threads;
   const PipelineStats& st = seg.stats;
   std::map<std::string, size_t> per_type;
   for (const Region& r : seg.regions) per_type[toString(r.type)]++;
-  j["stats"] = {{"f", st.f}, {"f_d", st.f_d}, {"r_s", st.r_s}, {"r_d", st.r_d}, {"n_f", st.n_f},
-                {"regions", seg.regions.size()}, {"regions_by_type", per_type}};
-  nlohmann::ordered_json regions = nlohmann::ordered_json::array();
-  for (size_t i = 0; i < seg.regions.size(); ++i) {
-    const Region& r = seg.regions[i];
-    regions.push_back({{"id", i},
-                       {"type", toString(r.type)},
-                       {"faces", r.faces.size()},
-                       {"area", r.area},
-                       {"params", fitJson(r)},
-                       {"rms", r.rms},
-                       {"neighbours", seg.neighbours[i]}});
-  }
-  j["regions"] = std::move(regions);
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  j["timings"] = {{"read", t_read}, {"T_c", st.T_c}, {"T_s", st.T_s}, {"T_u", st.T_u},
-                  {"T_m", st.T_m}, {"typing", st.T_typing}, {"total", total}, {"threads", g.threads}};
-  for (const TypingPassTime& t : st.typing_passes) j["timings"]["typing_passes"][t.name] = t.seconds;
+  ri.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const std::string report = encodeReport(seg, params, ri);
+  const double total = ri.total_seconds;
 
   writeFileAtomic(g.prefix + ".pred.txt", pred);
-  writeFileAtomic(g.prefix + ".json", j.dump(2) + "\n");
+  writeFileAtomic(g.prefix + ".json", report);
   writePly(g.prefix + ".ply", lm.mesh, rgb);
   if (g.obj) {
     std::vector<std::string> names;

@@ -16,27 +16,9 @@
 
 #include "brep/internal.h"
 #include "cadseg/error.h"
+#include "io/primitive_json.h"
 
 namespace cadseg {
-namespace {
-
-nlohmann::ordered_json vec(const Vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
-
-nlohmann::ordered_json surfaceJson(const Primitive& p) {
-  switch (p.type) {
-    case SurfaceType::Plane: return {{"normal", vec(p.axis)}, {"d", p.offset}};
-    case SurfaceType::Cylinder: return {{"axis_point", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"radius", p.radius}};
-    case SurfaceType::Cone: return {{"apex", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"half_angle", p.angle}};
-    case SurfaceType::Sphere: return {{"center", vec(p.point)}, {"radius", p.radius}};
-    case SurfaceType::Torus:
-      return {{"center", vec(p.point)}, {"axis_dir", vec(p.axis)}, {"major", p.radius}, {"minor", p.radius2}};
-    case SurfaceType::Freeform: break;
-  }
-  return nlohmann::ordered_json::object();
-}
-
-}  // namespace
-
 namespace brep {
 void quietOcct() {
   // OCCT's default messenger prints transfer statistics on stdout.
@@ -105,7 +87,7 @@ std::string encodeBrepJson(const BrepResult& r) {
                        {"type", toString(f.type)},
                        {"faceted", f.faceted},
                        {"brep_faces", f.brep_faces},
-                       {"params", surfaceJson(f.surface)},
+                       {"params", primitiveJson(f.surface.type, f.surface)},
                        {"max_deviation", f.max_deviation}});
   j["regions"] = std::move(regions);
   j["warnings"] = r.warnings;
