@@ -1,24 +1,43 @@
 #!/usr/bin/env bash
 # Segments every model of the shared data with default parameters and scores
 # it: one row per model, then the means per folder.
-# usage: bench/quality.sh [BUILD_DIR] [FOLDER...]   (folders: real synth genuine)
+# usage: bench/quality.sh [BUILD_DIR] [FOLDER...]   (folders: real synth genuine transferred)
+# "transferred": the genuine exports of stl/ whose STEP is in real/ (same
+# name), labelled here by `cadseg transfer` (refused ones are listed).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$HERE/build}
 shift || true
 FOLDERS=("$@")
-[ ${#FOLDERS[@]} -gt 0 ] || FOLDERS=(real synth genuine)
+[ ${#FOLDERS[@]} -gt 0 ] || FOLDERS=(real synth genuine transferred)
 DATA=${CADSEG_DATA:-$HERE/../shared/data}
 CADSEG="$BUILD/cadseg"
 [ -x "$CADSEG" ] || { echo "quality.sh: $CADSEG not built" >&2; exit 2; }
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
+# Labels the stl/ exports that have their STEP in real/ into $OUT/transferred.
+transfer_exports() {
+  mkdir -p "$OUT/transferred"
+  for mesh in "$DATA"/stl/*; do
+    local base name
+    base=$(basename "$mesh")
+    name=${base%.*}
+    [ -f "$DATA/real/$name.step" ] || continue
+    ln -s "$mesh" "$OUT/transferred/$name.stl"
+    if ! "$CADSEG" transfer "$DATA/real/$name.step" "$mesh" -o "$OUT/transferred/$name" --quiet 2>"$OUT/$name.transfer.err"; then
+      echo "transferred/$name: refused: $(cat "$OUT/$name.transfer.err")" >&2
+    fi
+  done
+}
 for folder in "${FOLDERS[@]}"; do
   rows="$OUT/$folder.tsv"
   : >"$rows"
-  for gt in "$DATA/$folder"/*.gt.txt; do
+  src="$DATA/$folder"
+  if [ "$folder" = transferred ]; then transfer_exports; src="$OUT/transferred"; fi
+  for gt in "$src"/*.gt.txt; do
+    [ -f "$gt" ] || continue
     name=$(basename "$gt" .gt.txt)
-    mesh="$DATA/$folder/$name.stl"
+    mesh="$src/$name.stl"
     t0=$EPOCHREALTIME
     if ! "$CADSEG" segment "$mesh" -o "$OUT/$name" --quiet 2>"$OUT/$name.err"; then
       echo "$folder/$name: segment failed: $(cat "$OUT/$name.err")" >&2

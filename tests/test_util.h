@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +36,14 @@ inline void writeBytes(const std::string& path, const std::string& bytes) {
 }
 
 // Runs a shell command, returns its exit code and captures stdout+stderr.
+// The whole file; empty when it cannot be read.
+inline std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 inline int runCommand(const std::string& cmd, std::string* output = nullptr) {
   std::string full = cmd + " 2>&1";
   FILE* p = popen(full.c_str(), "r");

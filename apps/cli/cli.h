@@ -48,6 +48,9 @@ LoadedMesh loadMesh(const MeshInputOptions& opt);
 // Throws cadseg::Error when the folder of an output PREFIX does not exist.
 void requireOutputFolder(const std::string& prefix);
 
+// Throws the cadseg::Error of a build without Open CASCADE (STEP verbs).
+[[noreturn]] void requireOcct();
+
 // Prints a warning line on stderr ("cadseg: warning: ...").
 void warn(const std::string& msg);
 

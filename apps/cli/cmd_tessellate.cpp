@@ -82,8 +82,7 @@ int run() {
     warn("B-rep face " + std::to_string(f) + " got no triangles from the mesher (a hole in the mesh)");
   return 0;
 #else
-  throw Error("this cadseg was built without Open CASCADE, so it cannot read STEP files; rebuild with "
-              "-DCADSEG_OCCT=ON after installing OCCT's development packages (scripts/install-deps.sh)");
+  requireOcct();
 #endif
 }
 

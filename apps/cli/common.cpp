@@ -44,6 +44,11 @@ void requireOutputFolder(const std::string& prefix) {
     throw Error("output folder '" + dir.string() + "' does not exist; create it or choose another -o PREFIX");
 }
 
+void requireOcct() {
+  throw Error("this cadseg was built without Open CASCADE, so it cannot read STEP files; rebuild with "
+              "-DCADSEG_OCCT=ON after installing OCCT's development packages (scripts/install-deps.sh)");
+}
+
 void warn(const std::string& msg) { std::cerr << "cadseg: warning: " << msg << "\n"; }
 
 }  // namespace cadseg::cli

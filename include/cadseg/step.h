@@ -21,7 +21,9 @@
 //     freeform faces are never merged. Segment ids are 0-based, numbered by
 //     first triangle.
 #pragma once
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,28 @@ struct FaceAreaMismatch {
   double mesh_area = 0, brep_area = 0;
 };
 
+// How a mesh was matched to its STEP file (transferStep).
+struct TransferInfo {
+  std::string mesh_source;      // the mesh's file name
+  double scale = 1;             // mesh = scale * rotation * step + translate
+  std::array<int, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // axis permutation, row-major
+  Vec3 translate{};
+  std::string units;            // "same units", "mesh in mm, STEP in inches", ...
+  double bbox_mismatch = 0;     // largest bbox corner gap after alignment / diagonal
+  Vec3 mesh_bbox_min{}, mesh_bbox_max{}, step_bbox_min{}, step_bbox_max{};  // step_*: STEP's own frame
+  double centroid_dist_max = 0, centroid_dist_mean = 0, centroid_dist_p99 = 0;  // model units
+  uint64_t far_triangles = 0;          // centroid beyond max_centroid_distance of every face
+  uint64_t straddling_triangles = 0;   // inner points on two segments
+  uint64_t ambiguous_triangles = 0;    // no exact projection inside a face: nearest reference face
+  uint64_t degenerate_triangles = 0;   // zero area (labelled by centroid all the same)
+  uint64_t exact_projections = 0;      // centroids projected inside a face
+  // OCCT's reference mesh that proposes candidate faces (model units, rad).
+  double ref_linear_deflection = 0, ref_angular_deflection = 0;
+  uint64_t ref_triangles = 0;
+  int ref_status_flags = 0;
+  std::vector<uint32_t> ref_faces_without_triangles;
+};
+
 struct TessellateResult {
   std::string source;  // the input's file name (no folder)
   // Triangles in B-rep face order; vertices shared within a face only,
@@ -95,6 +119,7 @@ struct TessellateResult {
   // smaller slivers; threshold inferred from them).
   std::vector<FaceAreaMismatch> mesh_area_mismatch;
   std::vector<uint32_t> faces_without_triangles;  // in no segment
+  std::optional<TransferInfo> transfer;           // set by transferStep
 };
 
 // Reads and meshes path. Throws cadseg::Error when OCCT cannot read the file,
@@ -102,6 +127,37 @@ struct TessellateResult {
 // params give the same result. Thread-safe (reading is serialised, since
 // OCCT's STEP settings are global).
 TessellateResult tessellateStep(const std::string& path, const TessellateParams& params = {});
+
+// `cadseg transfer`: labels an existing mesh of a STEP part (a CAD system's
+// own STL export) with the B-rep face each triangle lies on, as
+// data/genuine was made. The mesh is aligned to the STEP by its bounding
+// box (a unit scale among 1, 10, 25.4, 304.8, 1000 and their inverses, and a
+// translation; exporters move parts into the positive octant); OCCT meshes
+// the STEP finely (the reference) to propose candidate faces for each
+// triangle; the centroid is then projected exactly on each candidate face's
+// surface and classified inside its trimming loops.
+struct TransferParams {
+  // Largest distance from a triangle's centroid to its B-rep face, as a
+  // fraction of the bounding-box diagonal (> 0). Default 3e-4.
+  double max_centroid_distance = 3e-4;
+  // The reference mesh: linear deflection as a fraction of the diagonal
+  // (> 0, default 2e-5) and angular deflection in radians (> 0, default 0.1).
+  double reference_deflection = 2e-5;
+  double reference_angle = 0.1;
+};
+
+// mesh: triangles in the file's order (welded or not), mesh_name its file
+// name. The result holds mesh, per triangle segment / type / B-rep face, and
+// the segments (ids numbered by first triangle; parameters and bbox in the
+// mesh's frame). Throws cadseg::Error when the STEP cannot be read, when the
+// bounding boxes do not match (another part, or a non-uniform scale), or
+// when any triangle is farther than max_centroid_distance from every face or
+// straddles two segments: the message gives the counts and the worst case.
+TessellateResult transferStep(const std::string& step_path, const Mesh& mesh, const std::string& mesh_name,
+                              const TransferParams& params = {});
+// Writes PREFIX.gt.txt and PREFIX.gt.json (the shared data's genuine/
+// format, transfer facts included), atomically; nothing when one fails.
+void writeGroundTruth(const TessellateResult& r, const std::string& prefix);
 
 // `<segment_id> <type> <brep_face_id>` per triangle.
 std::string encodeGtText(const TessellateResult& r);

@@ -69,6 +69,7 @@ std::string paramsJson(const StepSegment& s) {
   return "{}";
 }
 
+
 template <class T>
 std::string intList(const std::vector<T>& v) {
   std::string o = "[";
@@ -77,6 +78,32 @@ std::string intList(const std::vector<T>& v) {
     o += std::to_string(v[i]);
   }
   return o + "]";
+}
+
+std::string bboxJson(const Vec3& lo, const Vec3& hi) { return "{\"min\": " + vec(lo) + ", \"max\": " + vec(hi) + "}"; }
+
+// The genuine/ ground truth's transfer facts (transferStep).
+std::string transferJson(const TransferInfo& t) {
+  std::string o;
+  o += "  \"centroid_dist_max\": " + num(t.centroid_dist_max) + ",\n";
+  o += "  \"centroid_dist_mean\": " + num(t.centroid_dist_mean) + ",\n";
+  o += "  \"far_triangles\": " + std::to_string(t.far_triangles) + ",\n";
+  o += "  \"straddling_triangles\": " + std::to_string(t.straddling_triangles) + ",\n";
+  o += "  \"transfer\": {\"scale\": " + num(t.scale) + ", \"rotation\": " + intList(std::vector<int>(t.rotation.begin(), t.rotation.end())) +
+       ", \"translate\": " + vec(t.translate) +
+       ", \"units\": " + quoted(t.units) + ", \"bbox_mismatch\": " + num(t.bbox_mismatch) + ",\n";
+  o += "    \"stl_bbox\": " + bboxJson(t.mesh_bbox_min, t.mesh_bbox_max) +
+       ", \"step_bbox\": " + bboxJson(t.step_bbox_min, t.step_bbox_max) + ",\n";
+  o += "    \"centroid_dist_p99\": " + num(t.centroid_dist_p99) +
+       ", \"ambiguous_triangles\": " + std::to_string(t.ambiguous_triangles) +
+       ", \"degenerate_triangles\": " + std::to_string(t.degenerate_triangles) +
+       ", \"exact_centroid_projections\": " + std::to_string(t.exact_projections) + ",\n";
+  o += "    \"ref_mesh\": {\"linear_deflection\": " + num(t.ref_linear_deflection) +
+       ", \"angular_deflection\": " + num(t.ref_angular_deflection) +
+       ", \"triangles\": " + std::to_string(t.ref_triangles) + ", \"status_flags\": " +
+       std::to_string(t.ref_status_flags) + ", \"faces_without_triangles\": " + intList(t.ref_faces_without_triangles) +
+       "}},\n";
+  return o;
 }
 
 }  // namespace
@@ -98,12 +125,15 @@ std::string encodeGtText(const TessellateResult& r) {
 std::string encodeGtJson(const TessellateResult& r) {
   std::string o = "{\n";
   o += "  \"source\": " + quoted(r.source) + ",\n";
+  if (r.transfer) o += "  \"mesh_source\": " + quoted(r.transfer->mesh_source) + ",\n";
   o += "  \"triangles\": " + std::to_string(r.mesh.numFaces()) + ",\n";
   o += "  \"brep_faces\": " + std::to_string(r.brep_faces) + ",\n";
   o += "  \"solids\": " + std::to_string(r.solids) + ",\n";
   o += "  \"bbox\": {\"min\": " + vec(r.bbox_min) + ", \"max\": " + vec(r.bbox_max) + ", \"diag\": " + num(r.diagonal) +
        "},\n";
-  o += "  \"mesh\": {\"linear_deflection\": " + num(r.linear_deflection) +
+  if (r.transfer) o += transferJson(*r.transfer);
+  if (!r.transfer)
+    o += "  \"mesh\": {\"linear_deflection\": " + num(r.linear_deflection) +
        ", \"angular_deflection\": " + num(r.angular_deflection) +
        ", \"occt_relative\": " + (r.occt_relative ? "true" : "false") +
        ", \"status_flags\": " + std::to_string(r.status_flags) +
@@ -130,6 +160,19 @@ std::string encodeGtJson(const TessellateResult& r) {
   o += r.segments.empty() ? "]\n" : "\n  ]\n";
   o += "}\n";
   return o;
+}
+
+void writeGroundTruth(const TessellateResult& r, const std::string& prefix) {
+  if (prefix.empty()) throw Error("empty output prefix; give -o PREFIX (files PREFIX.gt.txt, PREFIX.gt.json)");
+  const std::string json = encodeGtJson(r);
+  writeFileAtomic(prefix + ".gt.txt", encodeGtText(r));
+  try {
+    writeFileAtomic(prefix + ".gt.json", json);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(prefix + ".gt.txt", ec);
+    throw;
+  }
 }
 
 void writeTessellation(const TessellateResult& r, const std::string& prefix) {

@@ -31,6 +31,7 @@
 #include "cadseg/error.h"
 #include "cadseg/step.h"
 #include "face_surface.h"
+#include "step/tessellate_internal.h"
 #include "mesh/union_find.h"
 
 namespace cadseg {
@@ -208,6 +209,10 @@ void numberSegments(const std::vector<FaceInfo>& info, UnionFind& uf, Tessellate
   }
 }
 
+}  // namespace
+
+namespace step_detail {
+
 // A cylinder's axis point is the foot of the segment's area centroid on
 // the axis (the stored location is arbitrary along the axis).
 void placeCylinderAxes(TessellateResult& r) {
@@ -245,13 +250,7 @@ TessellateResult tessellateShape(const TopoDS_Shape& shape, const TessellatePara
   return r;
 }
 
-}  // namespace
-
-TessellateResult tessellateStep(const std::string& path, const TessellateParams& params) {
-  if (!(params.angular_deflection > 0) || !std::isfinite(params.angular_deflection))
-    throw Error("angular deflection must be a positive number of radians (default 0.5)");
-  if (std::isnan(params.linear_deflection) || !std::isfinite(params.linear_deflection))
-    throw Error("linear deflection must be a finite number (<= 0 for the default, 0.001 of the diagonal)");
+TopoDS_Shape readShape(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error("cannot open '" + path + "': no such file");
   if (std::filesystem::file_size(path, ec) == 0) throw Error("'" + path + "' is empty; expected a STEP file");
@@ -259,8 +258,6 @@ TessellateResult tessellateStep(const std::string& path, const TessellateParams&
   // OCCT's STEP settings (Interface_Static) are process-wide.
   static std::mutex readMutex;
   std::lock_guard<std::mutex> lock(readMutex);
-  TessellateResult r;
-  r.source = fileName(path);
   try {
     TopoDS_Shape shape = readStep(path, 1);
     if (countFaces(shape) == 0) shape = readStep(path, 0);
@@ -268,7 +265,25 @@ TessellateResult tessellateStep(const std::string& path, const TessellateParams&
       throw Error("'" + path + "' holds no B-rep faces (only wireframe, points or assembly structure?); "
                   "nothing to tessellate");
     BRepTools::Clean(shape);
-    return tessellateShape(shape, params, std::move(r));
+    return shape;
+  } catch (const Standard_Failure& e) {
+    throw Error("Open CASCADE failed on '" + path + "': " + std::string(e.GetMessageString()) +
+                "; the file may be corrupt");
+  }
+}
+
+}  // namespace step_detail
+
+TessellateResult tessellateStep(const std::string& path, const TessellateParams& params) {
+  if (!(params.angular_deflection > 0) || !std::isfinite(params.angular_deflection))
+    throw Error("angular deflection must be a positive number of radians (default 0.5)");
+  if (std::isnan(params.linear_deflection) || !std::isfinite(params.linear_deflection))
+    throw Error("linear deflection must be a finite number (<= 0 for the default, 0.001 of the diagonal)");
+  const TopoDS_Shape shape = step_detail::readShape(path);
+  TessellateResult r;
+  r.source = fileName(path);
+  try {
+    return step_detail::tessellateShape(shape, params, std::move(r));
   } catch (const Standard_Failure& e) {
     throw Error("Open CASCADE failed on '" + path + "': " + std::string(e.GetMessageString()) +
                 "; the file may be corrupt");

@@ -17,12 +17,7 @@ using namespace cadseg;
 
 namespace {
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string readAll(const std::string& path) { return test::readBytes(path); }
 
 std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> out;
@@ -358,7 +353,7 @@ TEST(CliParams, CommandLineOverridesTheFile) {
 TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
   std::string top;
   ASSERT_EQ(test::runCommand(test::cadsegBinary() + " --help", &top), 0) << top;
-  // The options each verb must list (tessellate exists only with OCCT).
+  // The options each verb must list (tessellate and transfer exist only with OCCT).
   const std::map<std::string, std::vector<std::string>> expect = {
       {"info", {"--json", "--weld-tolerance", "--max-triangles"}},
       {"demo", {"--out", "--part", "--list"}},
@@ -372,12 +367,13 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
       {"params", {"--help"}},
       {"view", {"--host", "--port", "--serve-seconds", "--threads", "--params", "--seed", "--split-log-m"}},
       {"tessellate", {"--output", "--linear-deflection", "--angular-deflection"}},
+      {"transfer", {"--output", "--max-distance", "--reference-deflection", "--reference-angle", "--weld-tolerance"}},
   };
   size_t checked = 0;
   for (const auto& [verb, opts] : expect) {
     SCOPED_TRACE(verb);
     if (top.find(verb) == std::string::npos) {
-      EXPECT_EQ(verb, "tessellate") << "verb missing from cadseg --help";
+      EXPECT_TRUE(verb == "tessellate" || verb == "transfer") << verb << ": verb missing from cadseg --help";
       continue;
     }
     std::string out;
