@@ -47,6 +47,12 @@ void writeStlBinary(const std::string& path, const Mesh& mesh);
 // Binary little-endian PLY with per-face uchar RGB colours (colors: 3 bytes
 // per face, or empty), atomic. Opens in MeshLab and Blender.
 void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& face_rgb);
+// The same bytes in memory, optionally with per-face `int region` and
+// `uchar type` properties after the colours (each empty or one per face);
+// header_comments: extra `comment` lines (no newline inside).
+std::string encodePly(const Mesh& mesh, const std::vector<uint8_t>& face_rgb,
+                      const std::vector<int32_t>& face_region = {}, const std::vector<uint8_t>& face_type = {},
+                      const std::vector<std::string>& header_comments = {});
 // Wavefront OBJ with one group `g NAME` per distinct label (faces keep order).
 void writeObjGroups(const std::string& path, const Mesh& mesh, const std::vector<int32_t>& label,
                     const std::vector<std::string>& group_names);

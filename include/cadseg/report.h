@@ -1,6 +1,7 @@
 // The outputs of `cadseg segment`, composed in memory from a Segmentation.
 // One place for the CLI, `cadseg batch`, `cadseg view`'s export and the
-// Python module, so that they agree byte for byte.
+// Python module, so that they agree byte for byte. PREFIX.ply is
+// encodeSegmentPly (cadseg/export.h): these colours plus region and type.
 #pragma once
 #include <cstdint>
 #include <string>

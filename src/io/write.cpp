@@ -64,23 +64,36 @@ std::string encodeStlBinary(const Mesh& mesh, std::string_view header) {
 
 void writeStlBinary(const std::string& path, const Mesh& mesh) { writeFileAtomic(path, encodeStlBinary(mesh)); }
 
-void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& rgb) {
-  if (!rgb.empty() && rgb.size() != 3 * mesh.numFaces())
+std::string encodePly(const Mesh& mesh, const std::vector<uint8_t>& rgb, const std::vector<int32_t>& region,
+                      const std::vector<uint8_t>& type, const std::vector<std::string>& comments) {
+  const size_t nf = mesh.numFaces();
+  if (!rgb.empty() && rgb.size() != 3 * nf)
     throw Error("writePly: colour array has " + std::to_string(rgb.size()) + " bytes, expected 3 per face");
+  if ((!region.empty() && region.size() != nf) || (!type.empty() && type.size() != nf))
+    throw Error("encodePly: region/type arrays need one entry per face (" + std::to_string(nf) + ")");
   std::string s = "ply\nformat binary_little_endian 1.0\ncomment written by cadseg\n";
+  for (const std::string& c : comments) s += "comment " + c + "\n";
   s += "element vertex " + std::to_string(mesh.numVertices()) + "\n";
   s += "property float x\nproperty float y\nproperty float z\n";
-  s += "element face " + std::to_string(mesh.numFaces()) + "\n";
+  s += "element face " + std::to_string(nf) + "\n";
   s += "property list uchar int vertex_indices\n";
   if (!rgb.empty()) s += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (!region.empty()) s += "property int region\n";
+  if (!type.empty()) s += "property uchar type\n";
   s += "end_header\n";
   for (const Vec3& p : mesh.positions) { putF(s, float(p.x)); putF(s, float(p.y)); putF(s, float(p.z)); }
-  for (size_t f = 0; f < mesh.numFaces(); ++f) {
+  for (size_t f = 0; f < nf; ++f) {
     putRaw<uint8_t>(s, 3);
     for (uint32_t v : mesh.triangles[f]) putRaw<int32_t>(s, static_cast<int32_t>(v));
     if (!rgb.empty()) s.append(reinterpret_cast<const char*>(&rgb[3 * f]), 3);
+    if (!region.empty()) putRaw<int32_t>(s, region[f]);
+    if (!type.empty()) putRaw<uint8_t>(s, type[f]);
   }
-  writeFileAtomic(path, s);
+  return s;
+}
+
+void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& rgb) {
+  writeFileAtomic(path, encodePly(mesh, rgb));
 }
 
 void writeObjGroups(const std::string& path, const Mesh& mesh, const std::vector<int32_t>& label,
