@@ -19,6 +19,7 @@ PKGS=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev
   libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
   clang libclang-rt-14-dev  # libFuzzer and sanitizers
+  python3-gmsh python3-meshio  # tests/io/read_exports.py: independent readers of the --format outputs
 )
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()

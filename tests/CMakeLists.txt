@@ -20,8 +20,17 @@ endif()
 if(TARGET cadseg_brep)
   target_link_libraries(cadseg_tests PRIVATE cadseg_brep)
 endif()
+# Issue 18: the export formats are read back by Debian's python3 with
+# python3-gmsh and python3-meshio (tests/io/read_exports.py); not a python3
+# that comes first on PATH (pyenv), which lacks Debian's modules.
+find_program(CADSEG_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CADSEG_DEBIAN_PYTHON3)
+  set(CADSEG_DEBIAN_PYTHON3 "")
+endif()
 target_compile_definitions(cadseg_tests PRIVATE
   CADSEG_SHARED_DIR="${CADSEG_SHARED_DIR}"
+  CADSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CADSEG_DEBIAN_PYTHON3="${CADSEG_DEBIAN_PYTHON3}"
   CADSEG_BINARY="$<TARGET_FILE:cadseg_cli>")
 add_dependencies(cadseg_tests cadseg_cli)
 if(CADSEG_SANITIZE)
