@@ -1,5 +1,6 @@
 // `cadseg segment MESH -o PREFIX`: the whole method (paper §3 -> §4 -> §5 and
-// typing). Writes PREFIX.pred.txt, PREFIX.json, PREFIX.ply [, PREFIX.obj].
+// typing). Writes PREFIX.pred.txt, PREFIX.json, PREFIX.ply [, PREFIX.obj]
+// [, --format: PREFIX.regions.stl, PREFIX.msh, PREFIX.3mf].
 #include <fmt/format.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
+#include "cadseg/export.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
 #include "cadseg/report.h"
@@ -26,6 +28,7 @@ struct SegmentOptions {
   int threads = 0;
   bool quiet = false;
   bool obj = false;
+  std::vector<std::string> formats;
 } g;
 
 int runSegment() {
@@ -34,6 +37,7 @@ int runSegment() {
   params.threads = g.threads;
   namespace fs = std::filesystem;
   requireOutputFolder(g.prefix);
+  const std::vector<ExportFormat> formats = parseExportFormats(g.formats);
 
   LoadedMesh lm = loadMesh(g.in);
   const double t_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -46,7 +50,6 @@ int runSegment() {
 
   // Compose every output in memory first; each is then written atomically.
   const std::string pred = encodePredictions(seg);
-  const std::vector<uint8_t> rgb = regionFaceColors(seg);
   ReportInput ri;
   ri.file = fs::path(g.in.path).filename().string();
   ri.format = lm.format;
@@ -62,7 +65,13 @@ int runSegment() {
 
   writeFileAtomic(g.prefix + ".pred.txt", pred);
   writeFileAtomic(g.prefix + ".json", report);
-  writePly(g.prefix + ".ply", lm.mesh, rgb);
+  writeFileAtomic(g.prefix + ".ply", encodeSegmentPly(lm.mesh, seg));
+  std::string extra;
+  for (const ExportFormat f : formats) {
+    if (f == ExportFormat::Pred || f == ExportFormat::Json || f == ExportFormat::Ply) continue;
+    writeFileAtomic(g.prefix + exportSuffix(f), encodeExport(f, lm.mesh, seg));
+    extra += fmt::format(" {}{}", g.prefix, exportSuffix(f));
+  }
   if (g.obj) {
     std::vector<std::string> names;
     for (size_t i = 0; i < seg.regions.size(); ++i) names.push_back(fmt::format("r{}_{}", i, toString(seg.regions[i].type)));
@@ -71,8 +80,8 @@ int runSegment() {
   if (!g.quiet) {
     std::cout << fmt::format("{}: {} triangles ({} dense), {} regions:", g.in.path, st.f, st.f_d, seg.regions.size());
     for (auto& [t, n] : per_type) std::cout << fmt::format(" {} {}", n, t);
-    std::cout << fmt::format("\n  wrote {0}.pred.txt {0}.json {0}.ply{1}  ({2:.3f} s)\n", g.prefix,
-                             g.obj ? fmt::format(" {}.obj", g.prefix) : "", total);
+    std::cout << fmt::format("\n  wrote {0}.pred.txt {0}.json {0}.ply{1}{2}  ({3:.3f} s)\n", g.prefix,
+                             g.obj ? fmt::format(" {}.obj", g.prefix) : "", extra, total);
   }
   return 0;
 }
@@ -84,7 +93,8 @@ CommandRegistrar reg{{"segment", 30,
                             "Segment a CAD mesh into planes, cylinders, cones, spheres, tori and freeform regions "
                             "(paper §3 -> §4 -> §5, then typing); writes PREFIX.pred.txt (one '<region> <type>' line "
                             "per triangle), PREFIX.json (parameters, statistics as the paper's Tables 1-2, regions "
-                            "with fitted parameters), PREFIX.ply (faces coloured by region)");
+                            "with fitted parameters), PREFIX.ply (faces coloured by region, with int region and uchar type face properties: 0 plane, 1 cylinder, "
+                            "2 cone, 3 sphere, 4 torus, 5 freeform); --format adds solver-ready files");
                         addMeshInput(c, g.in);
                         c->add_option("-o,--output", g.prefix, "Output prefix (its folder must exist)")->required();
                         c->add_option("--threads", g.threads, "Worker threads (0 = all cores); the output is identical for any count")
@@ -92,6 +102,12 @@ CommandRegistrar reg{{"segment", 30,
                             ->check(CLI::NonNegativeNumber);
                         c->add_flag("--quiet", g.quiet, "No summary on stdout and no progress bar");
                         c->add_flag("--obj", g.obj, "Also write PREFIX.obj with one group per region");
+                        c->add_option("--format", g.formats,
+                                      "Extra outputs, comma-separated, repeatable: stl (PREFIX.regions.stl, ASCII, one "
+                                      "'solid region_<id>_<type>' per region), msh (PREFIX.msh, Gmsh 4.1, one physical "
+                                      "surface per region, tag id+1, element tag = face index+1), 3mf (PREFIX.3mf, one "
+                                      "base material per region); pred, json, ply are always written")
+                            ->delimiter(',');
                         addParamOptions(c, g.params);
                         return c;
                       },

@@ -367,7 +367,10 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
        {"--output", "--threads", "--quiet", "--obj", "--params", "--seed", "--split-log-m", "--no-split", "--split-rule",
         "--alpha-p", "--needle-ratio", "--hough-angle", "--hough-rho", "--hough-votes", "--gauss-dist", "--alpha-angle",
         "--alpha-area", "--beta-r", "--refine-depth", "--beta-g", "--beta-c", "--fit-rel-tol",
-        "--weld-tolerance", "--max-triangles"}},
+        "--weld-tolerance", "--max-triangles", "--format"}},
+      {"batch",
+       {"--output", "--jobs", "--shard", "--format", "--timeout", "--threads", "--retry-errors", "--quiet", "--seed",
+        "--split-log-m", "--weld-tolerance", "k % n == i"}},
       {"eval", {"--json"}},
       {"params", {"--help"}},
       {"view", {"--host", "--port", "--serve-seconds", "--threads", "--params", "--seed", "--split-log-m"}},
@@ -385,7 +388,7 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
     for (const auto& o : opts) EXPECT_NE(out.find(o), std::string::npos) << o << " not in:\n" << out;
     ++checked;
   }
-  EXPECT_GE(checked, 7u);
+  EXPECT_GE(checked, 8u);
 }
 
 // Option values are parsed by the library's registry: malformed or out of
