@@ -145,7 +145,7 @@ TEST(BatchCli, InterruptedRunRecordsNoLineForTheRunningPartAndARerunFinishesTheR
   std::string o;
   // sub.b hangs; a is done long before the SIGINT.
   const std::string cmd = "CADSEG_BATCH_TEST_HANG=sub.b " + test::cadsegBinary() + " batch " + fx.in + " -o " + fx.out +
-                          " --jobs 1 & p=$!; sleep 3; kill -INT $p; wait $p; echo rc=$?";
+                          " --jobs 1 2>&1 & p=$!; sleep 3; kill -INT $p; wait $p; echo rc=$?";
   ASSERT_EQ(test::runCommand(cmd, &o), 0) << o;
   EXPECT_NE(o.find("rc=130"), std::string::npos) << o;
   EXPECT_NE(o.find("interrupted: 1 of 3 parts done"), std::string::npos) << o;

@@ -42,17 +42,19 @@ def region_name(rid, t):
 
 
 def read_stl_triangles(path):
-    """Corner coordinates of every triangle of a binary or ASCII STL, in order."""
+    """Corner coordinates (float32 values) of every triangle of a binary or ASCII STL, in order."""
     data = open(path, "rb").read()
     if len(data) >= 84:
         n = struct.unpack_from("<I", data, 80)[0]
         if 84 + 50 * n == len(data):
             return [struct.unpack_from("<9f", data, 84 + 50 * i + 12) for i in range(n)]
     tris, cur = [], []
+    f32 = struct.Struct("<f")
     for line in data.decode("ascii", "replace").splitlines():
         w = line.split()
         if w and w[0] == "vertex":
-            cur.extend(float(x) for x in w[1:4])
+            # cadseg keeps STL's float32, as a binary export would (src/io/stl.cpp).
+            cur.extend(f32.unpack(f32.pack(float(x)))[0] for x in w[1:4])
             if len(cur) == 9:
                 tris.append(tuple(cur))
                 cur = []
@@ -121,7 +123,7 @@ def expected_blocks(pred, faces):
 
 def check_msh_gmsh(prefix, pred):
     import gmsh
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     try:
         gmsh.open(prefix + ".msh")
