@@ -125,6 +125,7 @@ def check_msh_gmsh(prefix, pred):
     import gmsh
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.Verbosity", 0)
     try:
         gmsh.open(prefix + ".msh")
         seen = [None] * len(pred)
