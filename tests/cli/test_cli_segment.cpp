@@ -241,6 +241,22 @@ TEST(CliSegment, BoxIsSixPlanes) {
   }
 }
 
+// --format: the extra files only for the items named; an unknown item stops
+// the run before anything is written (exit 2, the item named).
+TEST(CliSegment, FormatWritesTheNamedFilesAndRejectsUnknownItems) {
+  test::TempDir dir;
+  const std::string stl = demoPart(dir, "box");
+  std::string out;
+  ASSERT_EQ(segmentCmd(stl, dir.file("b"), "--format msh,PLY", &out), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("b.msh")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.3mf")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.regions.stl")));
+  EXPECT_NE(readAll(dir.file("b.ply")).find("property int region\nproperty uchar type\n"), std::string::npos);
+  EXPECT_EQ(segmentCmd(stl, dir.file("c"), "--format stl,step", &out), 2);
+  EXPECT_NE(out.find("'step'"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("c.pred.txt")));
+}
+
 TEST(CliSegment, SharedModelsWriteConsistentOutputs) {
   const auto models = sharedModels();
   if (models.empty()) GTEST_SKIP() << "no shared data at " << test::dataDir();
