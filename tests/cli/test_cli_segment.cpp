@@ -236,6 +236,22 @@ TEST(CliSegment, BoxIsSixPlanes) {
   }
 }
 
+// --format: the extra files only for the items named; an unknown item stops
+// the run before anything is written (exit 2, the item named).
+TEST(CliSegment, FormatWritesTheNamedFilesAndRejectsUnknownItems) {
+  test::TempDir dir;
+  const std::string stl = demoPart(dir, "box");
+  std::string out;
+  ASSERT_EQ(segmentCmd(stl, dir.file("b"), "--format msh,PLY", &out), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("b.msh")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.3mf")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.regions.stl")));
+  EXPECT_NE(readAll(dir.file("b.ply")).find("property int region\nproperty uchar type\n"), std::string::npos);
+  EXPECT_EQ(segmentCmd(stl, dir.file("c"), "--format stl,step", &out), 2);
+  EXPECT_NE(out.find("'step'"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("c.pred.txt")));
+}
+
 TEST(CliSegment, SharedModelsWriteConsistentOutputs) {
   const auto models = sharedModels();
   if (models.empty()) GTEST_SKIP() << "no shared data at " << test::dataDir();
@@ -362,7 +378,10 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
        {"--output", "--threads", "--quiet", "--obj", "--params", "--seed", "--split-log-m", "--no-split", "--split-rule",
         "--alpha-p", "--needle-ratio", "--hough-angle", "--hough-rho", "--hough-votes", "--gauss-dist", "--alpha-angle",
         "--alpha-area", "--beta-r", "--refine-depth", "--beta-g", "--beta-c", "--fit-rel-tol",
-        "--weld-tolerance", "--max-triangles"}},
+        "--weld-tolerance", "--max-triangles", "--format"}},
+      {"batch",
+       {"--output", "--jobs", "--shard", "--format", "--timeout", "--threads", "--retry-errors", "--quiet", "--seed",
+        "--split-log-m", "--weld-tolerance", "k % n == i"}},
       {"eval", {"--json"}},
       {"params", {"--help"}},
       {"view", {"--host", "--port", "--serve-seconds", "--threads", "--params", "--seed", "--split-log-m"}},
@@ -381,7 +400,7 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
     for (const auto& o : opts) EXPECT_NE(out.find(o), std::string::npos) << o << " not in:\n" << out;
     ++checked;
   }
-  EXPECT_GE(checked, 7u);
+  EXPECT_GE(checked, 8u);
 }
 
 // Option values are parsed by the library's registry: malformed or out of
