@@ -19,6 +19,11 @@ PKGS=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev
   libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
   clang libclang-rt-14-dev  # libFuzzer and sanitizers
+  pybind11-dev python3-dev   # the Python module cadseg (python/, CMake option CADSEG_PYTHON)
+  python3-numpy              # its arrays (segment(vertices, faces), results)
+  python3-pytest             # its test suite (ctest Python.pytest)
+  python3-distributed        # python -m cadseg.batch over a Dask cluster, and its LocalCluster test
+  python3-venv python3-setuptools python3-wheel python3-pybind11  # offline venv install: pip install ./python
 )
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()
