@@ -252,6 +252,8 @@ def segment(vertices: np.ndarray, faces: np.ndarray, *, progress: Optional[Progr
     run, 0..1, never decreasing), called with the GIL held, possibly from a
     worker thread. Returning False (any false value but None) cancels: the
     call raises cadseg.Cancelled. An exception it raises cancels and is raised.
+    Ctrl-C (KeyboardInterrupt) stops the call at its next progress point too,
+    with or without a callback.
 
     threads: worker threads (0 = all cores); the result is the same for any count.
     params / keyword arguments: registry parameters (see the module's doc).

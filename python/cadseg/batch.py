@@ -171,7 +171,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             from distributed import Client, LocalCluster
 
             if a.local_cluster:
-                cluster = LocalCluster(n_workers=a.local_cluster, threads_per_worker=1, processes=True)
+                cluster = LocalCluster(n_workers=a.local_cluster, threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
                 client = Client(cluster)
             else:
                 client = Client(a.dask)

@@ -122,13 +122,15 @@ PipelineParams paramsFromDict(const py::dict& values) {
 }
 
 Progress progressFrom(const py::object& callback, std::shared_ptr<py::error_already_set>* raised) {
-  if (callback.is_none()) return {};
   // The callable is kept alive by the caller's frame for the whole call.
-  PyObject* cb = callback.ptr();
+  PyObject* cb = callback.is_none() ? nullptr : callback.ptr();
   return [cb, raised](std::string_view stage, double share) -> bool {
     py::gil_scoped_acquire gil;
     if (*raised) return false;
     try {
+      // Ctrl-C (on the main thread; elsewhere this does nothing) cancels too.
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!cb) return true;
       const py::object r = py::reinterpret_borrow<py::object>(cb)(py::str(stage.data(), stage.size()), share);
       if (r.is_none()) return true;
       const int go = PyObject_IsTrue(r.ptr());

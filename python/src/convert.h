@@ -33,7 +33,8 @@ PipelineParams paramsFromDict(const py::dict& values);
 // A Progress calling `callback(stage, share)` with the GIL held. A return of
 // None or a true value goes on; a false one cancels. An exception raised by
 // the callback cancels too and is kept in `*raised` so the caller can raise
-// it instead of cadseg.Cancelled. Empty callback (None): an empty Progress.
+// it instead of cadseg.Cancelled. A pending signal (Ctrl-C: KeyboardInterrupt)
+// cancels the same way; with callback None that is all it does.
 Progress progressFrom(const py::object& callback, std::shared_ptr<py::error_already_set>* raised);
 
 // Copies of a vector into a fresh 1-D numpy array.

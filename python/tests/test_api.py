@@ -203,6 +203,19 @@ def test_progress_exception_propagates(demo):
         cadseg.segment_file(demo, progress=cb)
 
 
+def test_ctrl_c_interrupts_segment(data):
+    import _thread
+    v, f = cadseg.read_mesh(data / "synth" / "s58.stl")  # about 0.3 s a call
+    timer = threading.Timer(0.05, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        for _ in range(20):  # far longer than the timer, were it not interrupted
+            cadseg.segment(v, f, threads=1)
+    timer.join()
+    assert time.perf_counter() - start < 3
+
+
 # ---- GIL -----------------------------------------------------------------
 
 def test_gil_released_during_segment(data):
