@@ -24,6 +24,7 @@ PKGS=(
   python3-pytest             # its test suite (ctest Python.pytest)
   python3-distributed        # python -m cadseg.batch over a Dask cluster, and its LocalCluster test
   python3-venv python3-setuptools python3-wheel python3-pybind11  # offline venv install: pip install ./python
+  python3-gmsh python3-meshio  # tests/io/read_exports.py: independent readers of the --format outputs
 )
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()
