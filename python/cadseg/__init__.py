@@ -220,11 +220,17 @@ class Result:
         """PREFIX.json's text, as `cadseg segment` writes it (only "timings" differ between runs)."""
         return self._core.report_json()
 
-    def write(self, prefix: Union[str, os.PathLike]) -> None:
+    def write(self, prefix: Union[str, os.PathLike], formats: Sequence[str] = ()) -> None:
         """Writes PREFIX.pred.txt, PREFIX.json and PREFIX.ply (faces coloured by
-        region) exactly as `cadseg segment -o PREFIX` does, each atomically.
-        The folder of PREFIX must exist."""
-        self._core.write(os.fspath(prefix))
+        region, with int region and uchar type properties) exactly as `cadseg
+        segment -o PREFIX --format F,...` does, each atomically; formats adds
+        "stl" (PREFIX.regions.stl, one solid per region), "msh" (Gmsh 4.1, one
+        physical surface per region) and "3mf". The folder of PREFIX must exist."""
+        self._core.write(os.fspath(prefix), list(formats))
+
+    def encode(self, format: str) -> bytes:
+        """One output's bytes as `write` would write them: "pred", "ply", "stl", "msh" or "3mf"."""
+        return self._core.encode(format)
 
     def __len__(self) -> int:
         return len(self.region)

@@ -35,14 +35,17 @@ def list_parts(manifest_or_dir: str) -> List[Any]:
     return list(_cadseg._list_batch_parts(os.fspath(manifest_or_dir)))
 
 
-def done_line(part: Any, out_dir: str) -> str:
-    """The recorded JSON line of a finished part, or "" when it has not finished."""
-    path = os.path.join(out_dir, part.name + ".line.json")
-    try:
-        with open(path, encoding="utf-8") as f:
-            return f.read().rstrip("\n")
-    except FileNotFoundError:
-        return ""
+def done_line(part: Any, out_dir: str, formats: Sequence[str] = ()) -> str:
+    """The recorded JSON line of a finished part (the library's batchDoneLine), or "" when it has not finished."""
+    _require_batch()
+    return _cadseg._batch_done_line(part, os.fspath(out_dir), list(formats))
+
+
+def _write_atomic(path: str, text: str) -> None:
+    tmp = os.path.join(os.path.dirname(path), f".{os.path.basename(path)}.tmp{os.getpid()}")
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 def run_part(part: Any, out_dir: str, params: Dict[str, Any], formats: Sequence[str] = (),
@@ -77,13 +80,13 @@ def run_batch(manifest_or_dir: str, out_dir: str, *, client: Any = None, params:
     shard_i, shard_n = _parse_shard(shard)
     parts = [pt for k, pt in enumerate(parts) if k % shard_n == shard_i]
     os.makedirs(out_dir, exist_ok=True)
-    lines = [done_line(pt, out_dir) for pt in parts]
+    lines = [done_line(pt, out_dir, formats) for pt in parts]
     if retry_errors:
         lines = [ln if ln and json.loads(ln).get("status") == "ok" else "" for ln in lines]
     todo = [k for k, ln in enumerate(lines) if not ln]
     for k in todo:  # a stale error line must not stand for a crashed rerun
         try:
-            os.remove(os.path.join(out_dir, parts[k].name + ".line.json"))
+            os.remove(_cadseg._batch_line_path(parts[k], out_dir))
         except FileNotFoundError:
             pass
     if not quiet:
@@ -97,22 +100,21 @@ def run_batch(manifest_or_dir: str, out_dir: str, *, client: Any = None, params:
     else:
         from distributed import as_completed
 
+        start = time.monotonic()
         futures = {client.submit(run_part, parts[k], *args, key=f"cadseg-part-{parts[k].name}", pure=False): k
                    for k in todo}
         for fut in as_completed(list(futures)):
             k = futures[fut]
             try:
                 lines[k] = fut.result()
-            except Exception as e:  # a worker died or could not run the task: the part fails alone
-                lines[k] = json.dumps({"part": parts[k].name, "mesh": parts[k].mesh_path, "status": "error",
-                                       "error": f"dask: {type(e).__name__}: {e}"}, separators=(",", ":"))
+            except Exception as e:  # its worker died (or the task could not run): the part fails alone
+                lines[k] = _cadseg._batch_error_line(parts[k], f"dask: {type(e).__name__}: {e}",
+                                                     time.monotonic() - start)
+                _write_atomic(_cadseg._batch_line_path(parts[k], out_dir), lines[k] + "\n")
             if not quiet:
                 print(lines[k], flush=True)
     name = "batch.jsonl" if shard_n == 1 else f"batch.{shard_i}of{shard_n}.jsonl"
-    tmp = os.path.join(out_dir, f".{name}.tmp{os.getpid()}")
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write("".join(ln + "\n" for ln in lines))
-    os.replace(tmp, os.path.join(out_dir, name))
+    _write_atomic(os.path.join(out_dir, name), "".join(ln + "\n" for ln in lines))
     if not quiet:
         print(_summary(lines), end="")
     return lines

@@ -9,6 +9,7 @@
 
 #include "cadseg/adjacency.h"
 #include "cadseg/error.h"
+#include "cadseg/export.h"
 #include "cadseg/io.h"
 #include "cadseg/report.h"
 #include "convert.h"
@@ -105,16 +106,21 @@ py::dict statsDict(const PipelineStats& st) {
   return d;
 }
 
-void writeOutputs(Result& r, const std::string& prefix) {
+// What `cadseg segment -o PREFIX [--format ...]` writes, in the same order.
+void writeOutputs(Result& r, const std::string& prefix, const std::vector<std::string>& format_items) {
   const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw Error("output folder '" + dir.string() + "' does not exist; create it or choose another prefix");
+  const std::vector<ExportFormat> formats = parseExportFormats(format_items);
   const std::string pred = encodePredictions(r.seg);
   const std::string report = encodeReport(r.seg, r.params, r.reportInput());
-  const std::vector<uint8_t> rgb = regionFaceColors(r.seg);
   writeFileAtomic(prefix + ".pred.txt", pred);
   writeFileAtomic(prefix + ".json", report);
-  writePly(prefix + ".ply", r.mesh, rgb);
+  writeFileAtomic(prefix + ".ply", encodeSegmentPly(r.mesh, r.seg));
+  for (const ExportFormat f : formats) {
+    if (f == ExportFormat::Pred || f == ExportFormat::Json || f == ExportFormat::Ply) continue;
+    writeFileAtomic(prefix + exportSuffix(f), encodeExport(f, r.mesh, r.seg));
+  }
 }
 
 }  // namespace
@@ -140,7 +146,15 @@ void bindSegment(py::module_& m) {
       .def("pred_text", [](const Result& r) { return encodePredictions(r.seg); }, "PREFIX.pred.txt's text")
       .def("report_json", [](Result& r) { return encodeReport(r.seg, r.params, r.reportInput()); },
            "PREFIX.json's text")
-      .def("write", &writeOutputs, py::arg("prefix"), "Writes PREFIX.pred.txt, PREFIX.json, PREFIX.ply")
+      .def("write", &writeOutputs, py::arg("prefix"), py::arg("formats"),
+           "Writes PREFIX.pred.txt, PREFIX.json, PREFIX.ply and the extra formats")
+      .def("encode", [](const Result& r, const std::string& format) {
+             const std::vector<ExportFormat> f = parseExportFormats({format});
+             if (f.size() != 1) throw Error("encode: give one format, not '" + format + "'");
+             if (f[0] == ExportFormat::Pred) return py::bytes(encodePredictions(r.seg));
+             if (f[0] == ExportFormat::Json) throw Error("encode: use report_json() for the JSON report");
+             return py::bytes(encodeExport(f[0], r.mesh, r.seg));
+           }, py::arg("format"), "One output's bytes: pred, ply, stl, msh or 3mf")
       .def("mesh", [](const Result& r) { return meshToArrays(r.mesh); }, "(vertices, faces) as segmented (welded)")
       .def_readonly("warnings", &Result::warnings, "The reader's warnings");
 

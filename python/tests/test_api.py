@@ -158,11 +158,16 @@ def test_unwelded_arrays_are_welded(demo):
 
 def test_write_matches_cli(demo, cli, tmp_path):
     import subprocess
-    subprocess.run([cli, "segment", str(demo), "-o", str(tmp_path / "cli"), "--quiet"], check=True)
+    subprocess.run([cli, "segment", str(demo), "-o", str(tmp_path / "cli"), "--quiet", "--format", "stl,msh,3mf"],
+                   check=True)
     r = cadseg.segment_file(demo)
-    r.write(tmp_path / "py")
-    for ext in (".pred.txt", ".ply"):
-        assert (tmp_path / ("py" + ext)).read_bytes() == (tmp_path / ("cli" + ext)).read_bytes()
+    r.write(tmp_path / "py", formats=["stl", "msh", "3mf"])
+    for ext in (".pred.txt", ".ply", ".regions.stl", ".msh", ".3mf"):
+        assert (tmp_path / ("py" + ext)).read_bytes() == (tmp_path / ("cli" + ext)).read_bytes(), ext
+    assert r.encode("msh") == (tmp_path / "cli.msh").read_bytes()
+    assert r.encode("pred") == r.pred_text().encode()
+    with pytest.raises(cadseg.Error, match="nope"):
+        r.write(tmp_path / "py2", formats=["nope"])
     a = json.loads((tmp_path / "py.json").read_text())
     b = json.loads((tmp_path / "cli.json").read_text())
     a.pop("timings"), b.pop("timings")

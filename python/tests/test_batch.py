@@ -19,7 +19,7 @@ PARTS = ["synth/s30", "real/mfcad__0-4-9-9-10-23", "genuine/featuretype"]
 
 @pytest.fixture(scope="module")
 def inputs(data, tmp_path_factory):
-    """3 shared meshes (2 with ground truth beside them) and one bad file."""
+    """3 shared meshes with their ground truth beside them, and one bad file."""
     root = tmp_path_factory.mktemp("batch_in")
     for rel in PARTS:
         (root / os.path.dirname(rel)).mkdir(exist_ok=True)
@@ -54,7 +54,7 @@ def test_dask_equals_cadseg_batch(inputs, cli, tmp_path):
     rows = {r["part"]: r for r in normalized(got)}
     assert rows["bad"]["status"] == "error" and rows["bad"]["error"]
     assert sum(r["status"] == "ok" for r in rows.values()) == len(PARTS)
-    assert sum(r["scores"] is not None for r in rows.values()) == 2
+    assert sum(r["scores"] is not None for r in rows.values()) == len(PARTS)  # each has a .gt.txt
     for name in ("synth.s30", "genuine.featuretype"):
         assert (tmp_path / "dask" / f"{name}.pred.txt").read_bytes() == \
             (tmp_path / "cli" / f"{name}.pred.txt").read_bytes()
@@ -72,6 +72,16 @@ def test_rerun_skips_done_parts(inputs, tmp_path):
         if p.name != "synth.s30.line.json":
             assert p.stat().st_mtime_ns == stamps[p.name], p.name
     assert batch.main([str(inputs), "-o", str(out), "--quiet"]) == 0
+
+
+def test_module_cli_local_cluster(inputs, cli, tmp_path):
+    """python -m cadseg.batch --local-cluster 2 (the command line itself)."""
+    import sys
+    subprocess.run([cli, "batch", str(inputs), "-o", str(tmp_path / "cli"), "--jobs", "2", "--quiet"], check=True)
+    subprocess.run([sys.executable, "-m", "cadseg.batch", str(inputs), "-o", str(tmp_path / "dask"),
+                    "--local-cluster", "2", "--quiet"], check=True, capture_output=True)
+    assert normalized(read_jsonl(tmp_path / "dask" / "batch.jsonl")) == \
+        normalized(read_jsonl(tmp_path / "cli" / "batch.jsonl"))
 
 
 def test_cli_errors(tmp_path):
