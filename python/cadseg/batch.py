@@ -75,7 +75,9 @@ def run_batch(manifest_or_dir: str, out_dir: str, *, client: Any = None, params:
 
     client: a dask.distributed Client (parts run as its tasks, one per part)
     or None (in this process). params: registry key -> value (see cadseg)."""
-    p = _resolve_params({}, params, 1)
+    p = _resolve_params({}, params)
+    p.setdefault("pipeline.threads", 1)  # as `cadseg batch --threads`: one thread a part
+    _cadseg._check_params(p)  # a bad parameter fails here, not in every part
     parts = list_parts(manifest_or_dir)
     shard_i, shard_n = _parse_shard(shard)
     parts = [pt for k, pt in enumerate(parts) if k % shard_n == shard_i]
@@ -150,6 +152,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     where.add_argument("--local-cluster", type=int, metavar="N",
                        help="start a Dask LocalCluster of N worker processes (one thread each) on this machine")
     ap.add_argument("--format", action="append", default=[], help="extra outputs per part, as `cadseg batch --format`")
+    ap.add_argument("--threads", type=int, default=1, help="threads per part (0 = all cores; default 1)")
     ap.add_argument("--shard", help="i/n: only the parts k with k %% n == i (writes batch.IofN.jsonl)")
     ap.add_argument("--retry-errors", action="store_true", help="also rerun the parts whose recorded status is error")
     ap.add_argument("--weld-tolerance", type=float, default=0.0, help="as `cadseg segment --weld-tolerance`")
@@ -167,6 +170,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                     for name, value in values.items():
                         params[f"{section}.{name}"] = value
         params.update(dict(a.set))
+        params["pipeline.threads"] = a.threads
         t0 = time.monotonic()
         client = cluster = None
         if a.dask or a.local_cluster:

@@ -140,6 +140,8 @@ PYBIND11_MODULE(_cadseg, m) {
   });
   m.attr("__version__") = cadseg::version();
   m.def("_params", &registry, "The parameter registry");
+  m.def("_check_params", [](const py::dict& p) { paramsFromDict(p); }, py::arg("params"),
+        "Raises cadseg.Error when a parameter is unknown or out of range");
   m.def("_read_mesh", &readMeshArrays, py::arg("path"), py::arg("weld_tolerance"), py::arg("max_triangles"));
   m.def("_split", &splitArrays, py::arg("vertices"), py::arg("faces"), py::arg("weld_tolerance"), py::arg("params"));
   m.def("_read_labels", [](const std::string& path, int min_columns) {

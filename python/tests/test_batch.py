@@ -84,5 +84,10 @@ def test_module_cli_local_cluster(inputs, cli, tmp_path):
         normalized(read_jsonl(tmp_path / "cli" / "batch.jsonl"))
 
 
-def test_cli_errors(tmp_path):
+def test_cli_errors(inputs, tmp_path):
     assert batch.main([str(tmp_path / "missing"), "-o", str(tmp_path / "o"), "--quiet"]) == 2
+    # A bad parameter fails before any part runs.
+    assert batch.main([str(inputs), "-o", str(tmp_path / "o2"), "--set", "sparse.alpha_p=-1", "--quiet"]) == 2
+    assert not list((tmp_path / "o2").glob("*.line.json"))
+    with pytest.raises(cadseg.Error, match="unknown parameter 'sparse.nope'"):
+        batch.run_batch(str(inputs), str(tmp_path / "o3"), params={"sparse.nope": 1})
