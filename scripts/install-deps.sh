@@ -19,6 +19,7 @@ PKGS=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev
   libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
   clang libclang-rt-14-dev  # libFuzzer and sanitizers
+  chromium nodejs npm    # `cadseg view`'s browser tests (tests/browser: playwright-core drives chromium)
 )
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()

@@ -4,6 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+bash scripts/browser-deps.sh  # tests/browser's npm packages, from the lockfile
+# The browser test (ctest label `browser`) fails here, not skips, when it cannot run.
+export CADSEG_REQUIRE_BROWSER=1
 BUILD=${BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CADSEG_CMAKE_ARGS:-}
 cmake --build "$BUILD" -j"$(nproc)"

@@ -35,3 +35,17 @@ if(CADSEG_PYTHON3)
            COMMAND ${CADSEG_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layout.py --root ${PROJECT_SOURCE_DIR})
   add_test(NAME Layout.CheckerSelfTest COMMAND ${CADSEG_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layout.py --self-test)
 endif()
+# Issue 17: `cadseg view` in a real browser: Debian's chromium driven by
+# playwright-core (tests/browser, installed from its lockfile by
+# scripts/browser-deps.sh; without it the test is skipped, exit 77, unless
+# CADSEG_REQUIRE_BROWSER is set as scripts/test.sh does). Run alone: it
+# checks page-load and recolour times.
+find_program(CADSEG_NODE node)
+find_program(CADSEG_CHROMIUM chromium)
+if(CADSEG_NODE AND CADSEG_CHROMIUM)
+  add_test(NAME Browser.View
+           COMMAND ${CADSEG_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/view.test.js $<TARGET_FILE:cadseg_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/browser ${CADSEG_SHARED_DIR})
+  set_tests_properties(Browser.View PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                       ENVIRONMENT "CADSEG_CHROMIUM=${CADSEG_CHROMIUM};CADSEG_SANITIZED=$<BOOL:${CADSEG_SANITIZE}>")
+endif()

@@ -12,8 +12,18 @@ endif()
 if(TARGET cadseg_brep)
   target_link_libraries(cadseg_cli PRIVATE cadseg_brep)
 endif()
-# The viewer page is compiled in, so `cadseg view` needs no files at run time.
+# The viewer page is compiled in, so `cadseg view` needs no files at run time:
+# web/viewer.html with each <script src="NAME.js"></script> replaced by
+# web/NAME.js inline (the page also opens from web/ as it is).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/viewer.html)
 file(READ ${PROJECT_SOURCE_DIR}/web/viewer.html VIEWER_HTML)
+foreach(js viewer colours panel plot)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/${js}.js)
+  file(READ ${PROJECT_SOURCE_DIR}/web/${js}.js VIEWER_JS)
+  string(REPLACE "<script src=\"${js}.js\"></script>" "<script>\n${VIEWER_JS}</script>" VIEWER_HTML "${VIEWER_HTML}")
+endforeach()
+if(VIEWER_HTML MATCHES "<script src=")
+  message(FATAL_ERROR "web/viewer.html loads a script that apps/cli/CMakeLists.txt does not inline")
+endif()
 configure_file(viewer_html.h.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.h @ONLY)
 target_include_directories(cadseg_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cadseg/adjacency.h"
 #include "cadseg/error.h"
 #include "cli.h"
 #include "params.h"
@@ -38,7 +39,8 @@ int runView() {
   PipelineParams params = resolveParams(g.params);
   params.threads = g.threads;
   LoadedMesh lm = loadMesh(g.in);
-  const ViewContext ctx{lm.mesh, params, std::filesystem::path(g.in.path).filename().string()};
+  const ViewContext ctx{lm.mesh, params, std::filesystem::path(g.in.path).filename().string(), lm.format,
+                        meshInfo(lm.mesh, buildAdjacency(lm.mesh))};
   SegmentSlot slot;
   httplib::Server srv;
   addViewRoutes(srv, ctx, slot);

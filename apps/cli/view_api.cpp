@@ -7,6 +7,9 @@
 #include <chrono>
 #include <cctype>
 #include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <limits>
 #include <memory>
 
@@ -15,8 +18,10 @@
 #include "cadseg/io.h"
 #include "cadseg/params.h"
 #include "cadseg/pipeline.h"
+#include "cadseg/report.h"
 #include "params.h"
 #include "view_api.h"
+#include "view_split.h"
 #include "viewer_html.h"
 
 namespace cadseg::cli {
@@ -43,68 +48,39 @@ std::string meshBlob(const Mesh& m) {
   return s;
 }
 
-// The §3 line for the page (paper Figs. 3 and 9): the sorted log m curve
-// (kCurvePoints quantiles) and its range, the line used, the rule's own line
-// (the manual value cleared: "Automatic") and the paper rule's line.
-constexpr size_t kCurvePoints = 512;
+// What a page last received (kept for its export), at most kMaxKept pages.
+struct Shown {
+  Segmentation seg;
+  PipelineParams params;
+  double seconds = 0;
+};
+constexpr size_t kMaxKept = 8;
 
-SplitResult splitOnly(const Mesh& mesh, const SplitParams& p) {
-  const Mesh s = normalized(mesh);
-  return splitSparseDense(s, buildAdjacency(s), p);
+std::string reportOf(const ViewContext& ctx, const Shown& s) {
+  ReportInput ri;
+  ri.file = ctx.file;
+  ri.format = ctx.format;
+  ri.info = ctx.info;
+  ri.total_seconds = s.seconds;
+  ri.threads = s.params.threads;
+  return encodeReport(s.seg, s.params, ri);
 }
 
-void splitInfo(const Mesh& mesh, const PipelineParams& params, nlohmann::json& j) {
-  const Mesh s = normalized(mesh);
-  const Adjacency adj = buildAdjacency(s);
-  const FaceMetrics fm = faceMetrics(s);
-  const SplitResult sp = splitSparseDense(s, adj, fm, params.split);
-  std::vector<double> curve;
-  const size_t n = sp.order.size();
-  for (size_t i = 0; n > 0 && i < kCurvePoints; ++i) curve.push_back(sp.log_m[sp.order[i * (n - 1) / (kCurvePoints - 1)]]);
-  j["threshold_log_m"] = sp.threshold_log_m;
-  j["log_m_range"] = {curve.empty() ? 0.0 : curve.front(), curve.empty() ? 0.0 : curve.back()};
-  j["log_m_curve"] = std::move(curve);
-  SplitParams a = params.split;
-  a.log_m_threshold.reset();
-  j["auto_log_m"] = params.split.log_m_threshold ? splitSparseDense(s, adj, fm, a).threshold_log_m : sp.threshold_log_m;
-  a.rule = SplitRule::Paper;
-  j["paper_log_m"] = splitSparseDense(s, adj, fm, a).threshold_log_m;
-}
-
-// Per face, float32, for the page to recolour the split while the line is
-// dragged: dense iff the value is below the line. A face the split did not
-// put by its own log m (flat, doubly curved, left out) keeps its side:
-// -inf dense, +inf sparse.
-std::string previewBlob(const Mesh& mesh, const PipelineParams& params) {
-  const SplitResult sp = splitOnly(mesh, params.split);
-  std::string s(4 * sp.log_m.size(), '\0');
-  for (size_t f = 0; f < sp.log_m.size(); ++f) {
-    float v = float(sp.log_m[f]);
-    if (bool(sp.dense[f]) != (sp.log_m[f] < sp.threshold_log_m))
-      v = sp.dense[f] ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
-    std::memcpy(s.data() + 4 * f, &v, 4);
-  }
-  return s;
-}
-
-std::string segmentationJson(const Mesh& mesh, const PipelineParams& params, const Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Segmentation seg = segment(mesh, params, progress);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// The page's view of a segmentation: per face region and side; per region
+// the report's entry (cadseg/report.h: type, faces, area and fitted
+// parameters in input units, rms) and its colour; the §3 facts.
+std::string segmentationJson(const ViewContext& ctx, const Shown& s, SplitCache& split) {
   nlohmann::json j;
-  j["stats"] = {{"f", seg.stats.f}, {"f_d", seg.stats.f_d}};
-  j["seconds"] = secs;
-  splitInfo(mesh, params, j);
-  j["region"] = seg.region_of_face;
-  j["dense"] = seg.dense;
-  nlohmann::json regs = nlohmann::json::array();
-  for (size_t i = 0; i < seg.regions.size(); ++i) {
-    const Region& r = seg.regions[i];
+  j["stats"] = {{"f", s.seg.stats.f}, {"f_d", s.seg.stats.f_d}};
+  j["seconds"] = s.seconds;
+  split.addJson(s.params.split, j);
+  j["region"] = s.seg.region_of_face;
+  j["dense"] = s.seg.dense;
+  nlohmann::json regs = nlohmann::json::parse(reportOf(ctx, s)).at("regions");
+  for (size_t i = 0; i < regs.size(); ++i) {
     const auto c = regionColor(int64_t(i));
-    nlohmann::json o = {{"type", toString(r.type)}, {"faces", r.faces.size()}, {"area", r.area}, {"rgb", {c[0], c[1], c[2]}}};
-    if (r.type == SurfaceType::Cylinder || r.type == SurfaceType::Sphere || r.type == SurfaceType::Torus)
-      o["radius"] = r.fit.radius;
-    regs.push_back(std::move(o));
+    regs[i]["rgb"] = {c[0], c[1], c[2]};
+    regs[i].erase("neighbours");
   }
   j["regions"] = std::move(regs);
   return j.dump();
@@ -138,10 +114,30 @@ void applyQuery(const httplib::Request& req, PipelineParams& p) {
   }
 }
 
+// /api/export?page=ID&what=pred|json|ply: the page's current segmentation
+// as `cadseg segment` writes it (cadseg/report.h, encodePly).
+void exportShown(const ViewContext& ctx, const Shown& s, const std::string& what, httplib::Response& res) {
+  if (what == "pred") {
+    res.set_content(encodePredictions(s.seg), "text/plain");
+  } else if (what == "json") {
+    res.set_content(reportOf(ctx, s), "application/json");
+  } else if (what == "ply") {
+    res.set_content(encodePly(ctx.mesh, regionFaceColors(s.seg)), "application/octet-stream");
+  } else {
+    return text(res, 400, "query parameter what: pred, json or ply");
+  }
+  const std::string stem = std::filesystem::path(ctx.file).stem().string();
+  const std::string ext = what == "pred" ? "pred.txt" : what;
+  res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}.{}\"", stem.empty() ? "mesh" : stem, ext));
+}
+
 }  // namespace
 
 void addViewRoutes(httplib::Server& srv, const ViewContext& ctx, SegmentSlot& slot) {
   auto blob = std::make_shared<const std::string>(meshBlob(ctx.mesh));
+  auto split = std::make_shared<SplitCache>(ctx.mesh);
+  auto mu = std::make_shared<std::mutex>();
+  auto shown = std::make_shared<std::map<std::string, std::shared_ptr<const Shown>>>();
   srv.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(kViewerHtml, "text/html"); });
   srv.Get("/api/info", [&ctx](const httplib::Request&, httplib::Response& res) {
     res.set_content(nlohmann::json{{"file", ctx.file}, {"triangles", ctx.mesh.numFaces()}}.dump(), "application/json");
@@ -157,17 +153,17 @@ void addViewRoutes(httplib::Server& srv, const ViewContext& ctx, SegmentSlot& sl
     res.set_content(nlohmann::json{{"running", s.running}, {"mine", s.mine}, {"stage", s.stage}, {"share", s.share}}.dump(),
                     "application/json");
   });
-  srv.Get("/api/logm", [&ctx](const httplib::Request& req, httplib::Response& res) {
+  srv.Get("/api/logm", [&ctx, split](const httplib::Request& req, httplib::Response& res) {
     PipelineParams p = ctx.params;
     try {
       applyQuery(req, p);
       validate(p);
-      res.set_content(previewBlob(ctx.mesh, p), "application/octet-stream");
+      res.set_content(split->get(p.split)->preview, "application/octet-stream");
     } catch (const std::exception& e) {
       text(res, 400, std::string("split failed: ") + e.what());
     }
   });
-  srv.Get("/api/segment", [&ctx, &slot](const httplib::Request& req, httplib::Response& res) {
+  srv.Get("/api/segment", [&ctx, &slot, split, mu, shown](const httplib::Request& req, httplib::Response& res) {
     const std::string page = req.get_param_value("page");
     if (!validPage(page)) return text(res, 400, "query parameter page: at most 64 letters, digits, '-' or '_'");
     PipelineParams p = ctx.params;
@@ -175,7 +171,15 @@ void addViewRoutes(httplib::Server& srv, const ViewContext& ctx, SegmentSlot& sl
       applyQuery(req, p);
       validate(p);
       std::string body;
-      const auto outcome = slot.run(page, [&](const Progress& progress) { body = segmentationJson(ctx.mesh, p, progress); });
+      const auto outcome = slot.run(page, [&](const Progress& progress) {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto s = std::make_shared<Shown>(Shown{segment(ctx.mesh, p, progress), p, 0.0});
+        s->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        body = segmentationJson(ctx, *s, *split);
+        std::lock_guard<std::mutex> lock(*mu);
+        if (shown->size() >= kMaxKept && !shown->count(page)) shown->erase(shown->begin());
+        (*shown)[page] = std::move(s);
+      });
       if (outcome == SegmentSlot::Outcome::Superseded)
         return text(res, 409, "superseded: a newer re-segment request from this page replaced this one");
       if (outcome == SegmentSlot::Outcome::Busy)
@@ -184,6 +188,21 @@ void addViewRoutes(httplib::Server& srv, const ViewContext& ctx, SegmentSlot& sl
     } catch (const std::exception& e) {
       text(res, 400, std::string("segmentation failed: ") + e.what());
     }
+  });
+  // The page leaving (navigator.sendBeacon on pagehide): its segmentation stops.
+  srv.Post("/api/cancel", [&slot](const httplib::Request& req, httplib::Response& res) {
+    slot.cancel(req.get_param_value("page"));
+    res.status = 204;
+  });
+  srv.Get("/api/export", [&ctx, mu, shown](const httplib::Request& req, httplib::Response& res) {
+    std::shared_ptr<const Shown> s;
+    {
+      std::lock_guard<std::mutex> lock(*mu);
+      const auto it = shown->find(req.get_param_value("page"));
+      if (it != shown->end()) s = it->second;
+    }
+    if (!s) return text(res, 404, "nothing to export yet: this page has received no segmentation");
+    exportShown(ctx, *s, req.get_param_value("what"), res);
   });
 }
 

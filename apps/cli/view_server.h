@@ -60,6 +60,9 @@ class SegmentSlot {
     double share = 0;
   };
   State state(const std::string& page);
+  // Supersedes the page's requests (its tab closed): a waiting one returns,
+  // a running one is cancelled.
+  void cancel(const std::string& page);
   // Cancels everything (server stopping).
   void stopAll();
 

@@ -59,6 +59,14 @@ SegmentSlot::State SegmentSlot::state(const std::string& page) {
   return s;
 }
 
+void SegmentSlot::cancel(const std::string& page) {
+  std::lock_guard<std::mutex> l(mu_);
+  const auto it = latest_.find(page);
+  if (it == latest_.end()) return;
+  ++it->second;
+  cv_.notify_all();
+}
+
 void SegmentSlot::stopAll() {
   std::lock_guard<std::mutex> l(mu_);
   stopping_ = true;

@@ -45,7 +45,10 @@ std::string encodeStlBinary(const Mesh& mesh, std::string_view header = "cadseg"
 void writeStlBinary(const std::string& path, const Mesh& mesh);
 
 // Binary little-endian PLY with per-face uchar RGB colours (colors: 3 bytes
-// per face, or empty), atomic. Opens in MeshLab and Blender.
+// per face, or empty), atomic. Opens in MeshLab and Blender. encodePly gives
+// the same bytes in memory (`cadseg view`'s export). Throws cadseg::Error when
+// face_rgb is neither empty nor 3 bytes per face.
+std::string encodePly(const Mesh& mesh, const std::vector<uint8_t>& face_rgb);
 void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& face_rgb);
 // Wavefront OBJ with one group `g NAME` per distinct label (faces keep order).
 void writeObjGroups(const std::string& path, const Mesh& mesh, const std::vector<int32_t>& label,

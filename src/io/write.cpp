@@ -64,9 +64,9 @@ std::string encodeStlBinary(const Mesh& mesh, std::string_view header) {
 
 void writeStlBinary(const std::string& path, const Mesh& mesh) { writeFileAtomic(path, encodeStlBinary(mesh)); }
 
-void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& rgb) {
+std::string encodePly(const Mesh& mesh, const std::vector<uint8_t>& rgb) {
   if (!rgb.empty() && rgb.size() != 3 * mesh.numFaces())
-    throw Error("writePly: colour array has " + std::to_string(rgb.size()) + " bytes, expected 3 per face");
+    throw Error("encodePly: colour array has " + std::to_string(rgb.size()) + " bytes, expected 3 per face");
   std::string s = "ply\nformat binary_little_endian 1.0\ncomment written by cadseg\n";
   s += "element vertex " + std::to_string(mesh.numVertices()) + "\n";
   s += "property float x\nproperty float y\nproperty float z\n";
@@ -80,7 +80,11 @@ void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8
     for (uint32_t v : mesh.triangles[f]) putRaw<int32_t>(s, static_cast<int32_t>(v));
     if (!rgb.empty()) s.append(reinterpret_cast<const char*>(&rgb[3 * f]), 3);
   }
-  writeFileAtomic(path, s);
+  return s;
+}
+
+void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& rgb) {
+  writeFileAtomic(path, encodePly(mesh, rgb));
 }
 
 void writeObjGroups(const std::string& path, const Mesh& mesh, const std::vector<int32_t>& label,

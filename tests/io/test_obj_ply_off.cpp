@@ -113,6 +113,20 @@ TEST(Ply, WriterRoundTrip) {
   for (size_t f = 0; f < 12; ++f) EXPECT_EQ(r.mesh.triangles[f], cube.triangles[f]);
 }
 
+// encodePly is writePly's bytes in memory (`cadseg view`'s export relies on it).
+TEST(Ply, EncodeIsWhatWritePlyWrites) {
+  test::TempDir dir;
+  const Mesh cube = test::unitCube();
+  std::vector<uint8_t> rgb(3 * cube.numFaces());
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = uint8_t(7 * i);
+  writePly(dir.file("c.ply"), cube, rgb);
+  const std::string enc = encodePly(cube, rgb);
+  EXPECT_EQ(enc, test::readBytes(dir.file("c.ply")));
+  EXPECT_EQ(enc.substr(enc.size() - 3), std::string({char(rgb[33]), char(rgb[34]), char(rgb[35])}));
+  EXPECT_THROW(encodePly(cube, std::vector<uint8_t>(5)), Error);
+  EXPECT_EQ(encodePly(cube, {}).find("property uchar red"), std::string::npos);
+}
+
 TEST(Off, ReadsPolygonsAndComments) {
   const std::string off = "OFF\n# comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3 255 0 0\n";
   ReadResult r = readMeshFromMemory(off, "s.off");
