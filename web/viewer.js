@@ -253,6 +253,12 @@ window.cadsegTest = Object.assign(test, {
   triangles: () => nTri,
   line: () => line,
   previewLoaded: () => preview !== null,
+  // Per region: a hash of its face set and type, and its colour.
+  regionSnapshot: () => {
+    const h = seg.regions.map(r => [2166136261, r]);
+    for (let f = 0; f < seg.region.length; f++) { const r = seg.region[f]; if (r >= 0) h[r][0] = Math.imul(h[r][0] ^ f, 16777619) >>> 0; }
+    return h.map(([x, r]) => ({ key: `${r.type}:${r.faces}:${x}`, colour: r.colour.join(",") }));
+  },
   pixels: () => {
     draw(false);
     const w = canvas.width, h = canvas.height, px = new Uint8Array(w * h * 4);

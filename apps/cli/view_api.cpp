@@ -139,8 +139,10 @@ void addViewRoutes(httplib::Server& srv, const ViewContext& ctx, SegmentSlot& sl
   auto mu = std::make_shared<std::mutex>();
   auto shown = std::make_shared<std::map<std::string, std::shared_ptr<const Shown>>>();
   srv.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(kViewerHtml, "text/html"); });
-  srv.Get("/api/info", [&ctx](const httplib::Request&, httplib::Response& res) {
-    res.set_content(nlohmann::json{{"file", ctx.file}, {"triangles", ctx.mesh.numFaces()}}.dump(), "application/json");
+  srv.Get("/api/info", [&ctx, split](const httplib::Request&, httplib::Response& res) {
+    res.set_content(nlohmann::json{{"file", ctx.file}, {"triangles", ctx.mesh.numFaces()},
+                                   {"splits_computed", split->computed()}}.dump(),
+                    "application/json");
   });
   srv.Get("/api/params", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(paramsSchema().dump(), "application/json");

@@ -1,4 +1,5 @@
-// `cadseg view`'s HTTP routes: /, /api/info, /api/params, /api/mesh,
+// `cadseg view`'s HTTP routes: /, /api/info (file, triangles, §3 splits
+// computed so far: one per new split parameter set), /api/params, /api/mesh,
 // /api/logm (float32 per face: the split preview), /api/segment (query:
 // page=ID and parameters by key, strictly; 409 when superseded, 503 when
 // busy), /api/progress?page=ID and /api/export?page=ID&what=pred|json|ply

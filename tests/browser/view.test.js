@@ -97,9 +97,40 @@ async function demoChecks(browser, mesh) {
       }
       ok(`export ${dl.suggestedFilename()} matches cadseg segment${what === "json" ? " (without timings)" : " byte for byte"}`);
     }
+    await paramChecks(page);
     await checkServer(v, mesh);
     await page.close();
   } finally { v.stop(); }
+}
+
+// The parameter panel re-runs; a bad value is an error shown in the page.
+async function paramChecks(page) {
+  await page.click("#params-box summary");
+  const input = page.locator("#params tr", { hasText: "α_p" }).first().locator("input");
+  await input.fill("1abc");
+  await page.click("#rerun");
+  await page.waitForFunction(() => window.cadsegTest.idle() && /error/.test(document.getElementById("status").textContent),
+                             null, { timeout: 30000 });
+  const msg = await page.textContent("#status");
+  assert(/alpha_p/.test(msg), `the error does not name the parameter: ${msg}`);
+  ok(`a bad parameter is an error in the page: ${msg.slice(0, 100)}`);
+  const snap0 = await page.evaluate(() => window.cadsegTest.regionSnapshot());
+  await input.fill("0.99");
+  await page.click("#rerun");
+  await page.waitForFunction(() => window.cadsegTest.idle() && /alpha_p=0\.99(&|$)/.test(window.cadsegTest.lastQuery), null,
+                             { timeout: 60000 });
+  const status = await page.textContent("#status");
+  assert(!/error/.test(status), `re-run with α_p 0.99 failed: ${status}`);
+  ok(`parameter panel re-runs (${await page.evaluate(() => window.cadsegTest.lastQuery)})`);
+  // Stable colours: with α_p 0.99 the part has more regions (ids move); a
+  // region found again (the same faces) keeps its colour.
+  const snap1 = await page.evaluate(() => window.cadsegTest.regionSnapshot());
+  const was = new Map(snap0.map(r => [r.key, r.colour]));
+  const again = snap1.filter(r => was.has(r.key)), changed = again.filter(r => was.get(r.key) !== r.colour);
+  assert(snap1.length !== snap0.length && again.length > 0,
+         `the re-run should change the regions but keep some (${snap0.length} -> ${snap1.length}, ${again.length} found again)`);
+  assert.strictEqual(changed.length, 0, `${changed.length} of ${again.length} regions found again changed colour`);
+  ok(`stable colours: ${snap0.length} -> ${snap1.length} regions, the ${again.length} found again kept their colour`);
 }
 
 async function checkServer(v, mesh) {

@@ -9,6 +9,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -228,6 +229,29 @@ TEST(CliView, ServesThePageAndTheApi) {
   ASSERT_EQ(manual->status, 200) << manual->body;
   checkSegmentJson(manual->body, nf);
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(manual->body)["threshold_log_m"].get<double>(), -8.0);
+  // The §3 split runs once per parameter set: the same request again, its
+  // preview and the rule's own line computed before are not split again.
+  const auto splits = [&] { return nlohmann::json::parse(cli.Get("/api/info")->body)["splits_computed"].get<size_t>(); };
+  const size_t before = splits();
+  EXPECT_GE(before, 2u);
+  EXPECT_LE(before, 4u) << "the default line, the paper's, -8 (the rule's own is the default's)";
+  ASSERT_EQ(cli.Get("/api/segment?split_log_m=-8")->status, 200);
+  ASSERT_EQ(cli.Get("/api/logm")->status, 200);
+  EXPECT_EQ(splits(), before);
+  // Export: the last segmentation this page (here the default page) received.
+  auto pred = cli.Get("/api/export?what=pred");
+  ASSERT_TRUE(pred);
+  ASSERT_EQ(pred->status, 200) << pred->body;
+  EXPECT_EQ(size_t(std::count(pred->body.begin(), pred->body.end(), '\n')), nf);
+  EXPECT_NE(pred->get_header_value("Content-Disposition").find("capsule.pred.txt"), std::string::npos);
+  auto ply = cli.Get("/api/export?what=ply");
+  ASSERT_TRUE(ply);
+  EXPECT_EQ(ply->body.rfind("ply\nformat binary_little_endian", 0), 0u);
+  auto report = cli.Get("/api/export?what=json");
+  ASSERT_TRUE(report);
+  EXPECT_EQ(nlohmann::json::parse(report->body)["regions"].size(), nlohmann::json::parse(manual->body)["regions"].size());
+  EXPECT_EQ(cli.Get("/api/export?what=obj")->status, 400);
+  EXPECT_EQ(cli.Get("/api/export?what=pred&page=nosuchpage")->status, 404);
 
   // The split preview: below the line is dense, face by face, exactly as
   // the segmentation's own split (the exceptions carry +-inf).
