@@ -263,11 +263,16 @@ window.cadsegTest = Object.assign(test, {
     draw(false);
     const w = canvas.width, h = canvas.height, px = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    let drawn = 0, hash = 2166136261;
+    let drawn = 0, hash = 2166136261, x0 = w, x1 = -1, y0 = h, y1 = -1;
     for (let i = 0; i < px.length; i += 4) {
-      if (Math.abs(px[i] - 33) + Math.abs(px[i+1] - 36) + Math.abs(px[i+2] - 43) > 6) drawn++;
+      if (Math.abs(px[i] - 33) + Math.abs(px[i+1] - 36) + Math.abs(px[i+2] - 43) > 6) {
+        drawn++; const x = (i >> 2) % w, y = h - 1 - Math.floor((i >> 2) / w);
+        x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      }
       hash = Math.imul(hash ^ (px[i] | (px[i+1] << 8) | (px[i+2] << 16)), 16777619) >>> 0;
     }
-    return { drawn: drawn / (w * h), hash };
+    // box: the drawn pixels' extent in CSS pixels from the top left
+    const d = window.devicePixelRatio || 1;
+    return { drawn: drawn / (w * h), hash, box: [x0 / d, y0 / d, (x1 + 1) / d, (y1 + 1) / d] };
   },
 });

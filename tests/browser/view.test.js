@@ -41,7 +41,22 @@ async function demoChecks(browser, mesh) {
     const region = await readPixels(page, "region");
     assert(region.drawn > 0.05, `canvas nearly blank: ${region.drawn} of its pixels drawn`);
     ok(`canvas drawn (${(100 * region.drawn).toFixed(0)}% of pixels)`);
+    // Framing: the whole model right of the panel, not cut by the canvas's edges.
+    const panel = await page.locator("#panel").boundingBox(), vp = page.viewportSize(), [bx0, by0, bx1, by1] = region.box;
+    assert(bx0 > panel.x + panel.width && bx1 < vp.width && by0 > 0 && by1 < vp.height,
+           `model drawn at x ${bx0}..${bx1}, y ${by0}..${by1}: under the panel (right edge ${panel.x + panel.width}) or cut off`);
+    ok(`framing: model drawn at x ${bx0}..${bx1}, y ${by0}..${by1}, right of the panel (${panel.x + panel.width})`);
+    // Hover: the region under the mouse is lightened and its table row marked.
+    await page.mouse.move((bx0 + bx1) / 2, (by0 + by1) / 2);
+    await page.waitForSelector("#regions tr.hov", { timeout: 5000 });
+    const hovered = await page.evaluate(() => window.cadsegTest.pixels());
+    assert.notStrictEqual(hovered.hash, region.hash, "hovering a region changed no pixel");
+    assert(await page.isVisible("#hover"), "no hover box");
+    await page.mouse.move(5, vp.height - 5);
+    await page.waitForSelector("#regions tr.hov", { state: "detached", timeout: 5000 });
+    ok(`hovered region highlighted: ${(await page.textContent("#hover")).split("\n")[1]}`);
     const type = await readPixels(page, "type"), split = await readPixels(page, "split");
+    assert(/dense/.test(await page.textContent("#legend")), "no legend for the split mode");
     assert.notStrictEqual(region.hash, type.hash, "region and type colours give the same picture");
     assert.notStrictEqual(type.hash, split.hash, "type and split colours give the same picture");
     assert.notStrictEqual(region.hash, split.hash, "region and split colours give the same picture");
@@ -99,6 +114,12 @@ async function demoChecks(browser, mesh) {
     }
     await paramChecks(page);
     await checkServer(v, mesh);
+    // A stopped server is an error in the page, not only in the console.
+    v.stop();
+    await new Promise(r => setTimeout(r, 500));
+    await page.click("#reseg");
+    await page.waitForFunction(() => /not reachable/.test(document.getElementById("status").textContent), null, { timeout: 10000 });
+    ok(`stopped server shown: ${await page.textContent("#status")}`);
     await page.close();
   } finally { v.stop(); }
 }
