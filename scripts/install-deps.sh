@@ -19,8 +19,12 @@ PKGS=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev
   libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
   clang libclang-rt-14-dev  # libFuzzer and sanitizers
-  chromium nodejs npm    # `cadseg view`'s browser tests (tests/browser: playwright-core drives chromium)
+  chromium nodejs        # `cadseg view`'s browser tests (tests/browser: playwright-core drives chromium)
 )
+# npm for the browser tests' `npm ci` (scripts/browser-deps.sh): Debian's,
+# unless one is on PATH already (NodeSource's nodejs bundles npm and
+# conflicts with Debian's package).
+command -v npm > /dev/null || PKGS+=(npm)
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()
 for p in "${PKGS[@]}"; do
