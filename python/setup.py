@@ -8,7 +8,8 @@ The extension cadseg._cadseg is the CMake target `_cadseg` of the whole
 repository (the folder above this one), configured with -DCADSEG_PYTHON=ON
 for this interpreter; this file only drives CMake and copies the result.
 Environment: CADSEG_SOURCE_DIR (the repository root, if this folder was
-copied elsewhere), CADSEG_CMAKE_BUILD_DIR (reuse a build folder),
+copied elsewhere), CADSEG_CMAKE_BUILD_DIR (reuse a build folder; one already configured with
+CADSEG_PYTHON=ON is only rebuilt, not reconfigured),
 CMAKE_BUILD_PARALLEL_LEVEL (jobs), CADSEG_CMAKE_ARGS (more -D options).
 """
 
@@ -62,7 +63,15 @@ class CMakeBuild(build_ext):
             cfg += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
         cfg += shlex.split(os.environ.get("CADSEG_CMAKE_ARGS", ""))
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL") or str(os.cpu_count() or 1)
-        subprocess.check_call(cfg)
+        # A build folder given by CADSEG_CMAKE_BUILD_DIR that is configured
+        # already with the module (the README's build, as scripts/test.sh
+        # installs it) is only brought up to date: reconfiguring it with the
+        # options above would turn off its tests and OCCT verbs.
+        cache = os.path.join(build_dir, "CMakeCache.txt")
+        reuse = bool(os.environ.get("CADSEG_CMAKE_BUILD_DIR")) and os.path.isfile(cache) and \
+            "CADSEG_PYTHON:BOOL=ON" in open(cache, encoding="utf-8", errors="replace").read()
+        if not reuse:
+            subprocess.check_call(cfg)
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "_cadseg", "-j", jobs])
         name = os.path.basename(self.get_ext_filename(ext.name))
         built = os.path.join(build_dir, "python", "cadseg", name)

@@ -25,7 +25,12 @@ PKGS=(
   python3-distributed        # python -m cadseg.batch over a Dask cluster, and its LocalCluster test
   python3-venv python3-setuptools python3-wheel python3-pybind11  # offline venv install: pip install ./python
   python3-gmsh python3-meshio  # tests/io/read_exports.py: independent readers of the --format outputs
+  chromium nodejs        # `cadseg view`'s browser tests (tests/browser: playwright-core drives chromium)
 )
+# npm for the browser tests' `npm ci` (scripts/browser-deps.sh): Debian's,
+# unless one is on PATH already (NodeSource's nodejs bundles npm and
+# conflicts with Debian's package).
+command -v npm > /dev/null || PKGS+=(npm)
 if [ -n "${CADSEG_SKIP_APT:-}" ]; then exit 0; fi
 missing=()
 for p in "${PKGS[@]}"; do

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -34,16 +35,13 @@ struct TempDir {
 inline void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
-
-// Runs a shell command, returns its exit code and captures stdout+stderr.
-// The whole file; empty when it cannot be read.
+// The whole file ("" when it cannot be read).
 inline std::string readBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// Runs a shell command, returns its exit code and captures stdout+stderr.
 inline int runCommand(const std::string& cmd, std::string* output = nullptr) {
   std::string full = cmd + " 2>&1";
   FILE* p = popen(full.c_str(), "r");

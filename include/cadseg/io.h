@@ -45,7 +45,8 @@ std::string encodeStlBinary(const Mesh& mesh, std::string_view header = "cadseg"
 void writeStlBinary(const std::string& path, const Mesh& mesh);
 
 // Binary little-endian PLY with per-face uchar RGB colours (colors: 3 bytes
-// per face, or empty), atomic. Opens in MeshLab and Blender.
+// per face, or empty), atomic. Opens in MeshLab and Blender. Throws
+// cadseg::Error when face_rgb is neither empty nor 3 bytes per face.
 void writePly(const std::string& path, const Mesh& mesh, const std::vector<uint8_t>& face_rgb);
 // The same bytes in memory, optionally with per-face `int region` and
 // `uchar type` properties after the colours (each empty or one per face);
