@@ -34,9 +34,13 @@ struct Running {
   ::signal(SIGINT, SIG_DFL);
   ::signal(SIGTERM, SIG_DFL);
   // Test hook (tests/cli/test_cli_batch.cpp): the worker of this part dies of
-  // SIGSEGV, as a crash in the library would.
+  // SIGSEGV, as a crash in the library would (default action first, so that
+  // a sanitizer's handler does not turn it into an abort).
   const char* crash = std::getenv("CADSEG_BATCH_TEST_CRASH");
-  if (crash && part.name == crash) ::raise(SIGSEGV);
+  if (crash && part.name == crash) {
+    ::signal(SIGSEGV, SIG_DFL);
+    ::raise(SIGSEGV);
+  }
   const char* hang = std::getenv("CADSEG_BATCH_TEST_HANG");
   if (hang && part.name == hang) ::pause();
   runBatchPart(part, opt);
