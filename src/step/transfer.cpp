@@ -30,6 +30,14 @@ using step_detail::meshBox;
 using step_detail::refineTranslation;
 using step_detail::shapeBox;
 
+// The reference segment of each B-rep face (UINT32_MAX: a face the
+// reference mesh left empty).
+std::vector<uint32_t> segmentOfFace(const TessellateResult& ref) {
+  std::vector<uint32_t> seg(ref.brep_faces, UINT32_MAX);
+  for (size_t t = 0; t < ref.brep_face.size(); ++t) seg[ref.brep_face[t]] = ref.segment[t];
+  return seg;
+}
+
 struct Labels {
   std::vector<int64_t> face;  // per mesh triangle, reference B-rep face or -1 (far)
   std::vector<double> dist;   // centroid to that face
@@ -38,8 +46,7 @@ struct Labels {
 // Labels every triangle; fills the counts of info.
 Labels locate(const Mesh& mesh, const TessellateResult& ref, Locator& loc, double max_d, TransferInfo& info) {
   const double slack = 2 * info.ref_linear_deflection + 1e-9 * ref.diagonal;
-  std::vector<uint32_t> seg_of_face(ref.brep_faces, UINT32_MAX);
-  for (size_t t = 0; t < ref.brep_face.size(); ++t) seg_of_face[ref.brep_face[t]] = ref.segment[t];
+  const std::vector<uint32_t> seg_of_face = segmentOfFace(ref);
   Labels L{std::vector<int64_t>(mesh.numFaces(), -1), std::vector<double>(mesh.numFaces(), 0.0)};
   for (size_t t = 0; t < mesh.numFaces(); ++t) {
     const Vec3 &a = mesh.corner(t, 0), &b = mesh.corner(t, 1), &c = mesh.corner(t, 2);
@@ -99,8 +106,8 @@ TessellateResult compose(const Mesh& mesh, const TessellateResult& ref, const La
   out.bbox_min = ref.bbox_min;
   out.bbox_max = ref.bbox_max;
   out.diagonal = ref.diagonal;
-  std::vector<uint32_t> seg_of_face(ref.brep_faces, UINT32_MAX), renum(ref.segments.size(), UINT32_MAX);
-  for (size_t t = 0; t < ref.brep_face.size(); ++t) seg_of_face[ref.brep_face[t]] = ref.segment[t];
+  const std::vector<uint32_t> seg_of_face = segmentOfFace(ref);
+  std::vector<uint32_t> renum(ref.segments.size(), UINT32_MAX);
   std::vector<uint8_t> face_used(ref.brep_faces, 0);
   for (size_t t = 0; t < mesh.numFaces(); ++t) {
     const uint32_t f = uint32_t(L.face[t]), rs = seg_of_face[f];
