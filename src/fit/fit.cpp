@@ -149,9 +149,65 @@ std::optional<FitResult> bestOverAxes(const std::vector<Vec3>& cands, TryAxis&& 
   return best;
 }
 
+// The Levenberg-Marquardt options of the cylinder and cone fits: residual
+// round-off e = 1e-14 of the coordinates' magnitude (fit/lm.h: below it
+// exact data, vertices on the surface, would wander on noise to max_iter).
+fit::LmOptions roundOffStop(const std::vector<Vec3>& pts) {
+  double mag = 0;
+  for (const Vec3& p : pts) mag = std::max(mag, std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
+  fit::LmOptions o;
+  const double e = 1e-14 * mag, m = double(pts.size());
+  o.abs_cost = m * e * e;
+  o.noise_decrease = 2 * std::sqrt(m) * e;
+  return o;
+}
+
 // Axis a0 perturbed by (x0, x1) in its tangent plane.
 Vec3 perturbedAxis(const Vec3& a0, const Vec3& e1, const Vec3& e2, double x0, double x1) {
   return normalized(a0 + e1 * x0 + e2 * x1);
+}
+
+// Height h = d.a of d along the axis a, distance rho from it, radial unit u.
+struct Radial {
+  double h, rho;
+  Vec3 u;
+};
+Radial radial(const Vec3& d, const Vec3& a) {
+  const double h = dot(d, a);
+  const Vec3 w = d - a * h;
+  const double rho = norm(w);
+  return {h, rho, rho > 0 ? w / rho : Vec3{}};
+}
+
+// J^T J and J^T r over the points q (d = q - c), one Jacobian row and
+// residual per point from row(d, h, rho, u, J) (returns r); points on the
+// axis (no radial direction) are left out.
+template <int N, class Row>
+void accumulateNormal(const std::vector<Vec3>& pts, const Vec3& c, const Vec3& a, Eigen::Matrix<double, N, N>& JtJ,
+                      Eigen::Matrix<double, N, 1>& g, Row&& row) {
+  JtJ.setZero();
+  g.setZero();
+  Eigen::Matrix<double, N, 1> J;
+  for (const Vec3& q : pts) {
+    const Vec3 d = q - c;
+    const auto [h, rho, u] = radial(d, a);
+    if (!(rho > 0)) continue;
+    const double r = row(d, h, rho, u, J);
+    JtJ.noalias() += J * J.transpose();
+    g.noalias() += J * r;
+  }
+}
+
+// The axis a = (A0 + B1 p0 + B2 p1) / |.|, its derivatives along p0 and
+// p1, and the centre c = C0 + B1 p2 + B2 p3: the Jacobians' local frame.
+struct LocalAxis {
+  Vec3 a, da0, da1, c;
+};
+LocalAxis localAxis(const Vec3& A0, const Vec3& B1, const Vec3& B2, const Vec3& C0, const std::vector<double>& p) {
+  const Vec3 v = A0 + B1 * p[0] + B2 * p[1];
+  const double inv = 1.0 / norm(v);
+  const Vec3 a = v * inv;
+  return {a, (B1 - a * dot(a, B1)) * inv, (B2 - a * dot(a, B2)) * inv, C0 + B1 * p[2] + B2 * p[3]};
 }
 
 }  // namespace
@@ -180,30 +236,45 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
   std::vector<Vec3> pts, normals;
   subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
+  const fit::LmOptions stop = roundOffStop(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
     const std::optional<CrossSection> section = crossSection(pts, c0, a0);
     if (!section) return std::nullopt;
     const auto& [e1, e2, cu, cv, r] = *section;
-    // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius].
+    // x = [axis tilt (2), centre offset in the e1/e2 plane (2), radius];
+    // residual |d - a (d.a)| - R with d = p - c. Analytic Jacobian (one
+    // pass over the points per step; forward differences took six).
     Vec3 A0 = a0, B1 = e1, B2 = e2, C0 = c0 + e1 * cu + e2 * cv;
-    std::vector<double> x{0, 0, 0, 0, r};
-    auto residual = [&](const std::vector<double>& p, std::vector<double>& res) {
+    fit::LmProblem<5> P;
+    P.cost = [&](const std::vector<double>& p) {
       const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
       const Vec3 c = C0 + B1 * p[2] + B2 * p[3];
-      for (size_t i = 0; i < pts.size(); ++i) {
-        const Vec3 d = pts[i] - c;
-        res[i] = norm(d - a * dot(d, a)) - p[4];
+      double s = 0;
+      for (const Vec3& q : pts) {
+        const Vec3 d = q - c;
+        const double res = norm(d - a * dot(d, a)) - p[4];
+        s += res * res;
       }
+      return s;
     };
-    auto rebase = [&](const std::vector<double>& p) {
+    P.normal = [&](const std::vector<double>& p, fit::LmProblem<5>::Matrix& JtJ, fit::LmProblem<5>::Vector& g) {
+      const auto [a, da0, da1, c] = localAxis(A0, B1, B2, C0, p);
+      // d rho = u . dw; dw/da[t] = -t h - a (t.d); dw/dc[t] = -t + a (a.t).
+      accumulateNormal<5>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
+        J << -h * dot(u, da0) - dot(u, a) * dot(da0, d), -h * dot(u, da1) - dot(u, a) * dot(da1, d),
+            -dot(u, B1) + dot(u, a) * dot(a, B1), -dot(u, B2) + dot(u, a) * dot(a, B2), -1.0;
+        return rho - p[4];
+      });
+    };
+    P.rebase = [&](const std::vector<double>& p) {
       const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
       C0 = C0 + B1 * p[2] + B2 * p[3];
       A0 = a;
       basis(A0, B1, B2);
       return std::vector<double>{0, 0, 0, 0, p[4]};
     };
-    x = fit::levenbergMarquardt(x, pts.size(), residual, rebase);
+    const std::vector<double> x = fit::lmMinimize(P, {0, 0, 0, 0, r}, stop);
     Primitive pr;
     pr.type = SurfaceType::Cylinder;
     pr.axis = perturbedAxis(A0, B1, B2, x[0], x[1]);
@@ -224,6 +295,7 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
   std::vector<Vec3> pts, normals;
   subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
+  const fit::LmOptions stop = roundOffStop(pts);
   std::optional<FitResult> best;
   auto tryAxis = [&](const Vec3& a0) -> std::optional<AxisFit> {
     const std::optional<CrossSection> section = crossSection(pts, c0, a0);
@@ -244,25 +316,42 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
     double r0 = (sd - t * sh) / n;
     if (!std::isfinite(t) || !std::isfinite(r0)) t = 0, r0 = r;
     Vec3 A0 = a0, B1 = e1, B2 = e2;
-    // x = [axis tilt (2), centre offset (2), radius at centre r0, slope t].
-    std::vector<double> x{0, 0, 0, 0, r0, t};
-    auto residual = [&](const std::vector<double>& p, std::vector<double>& res) {
+    // x = [axis tilt (2), centre offset (2), radius at centre r0, slope t];
+    // residual (|d - a h| - (r0 + t h)) cos(atan t), h = d.a, d = p - c.
+    // Analytic Jacobian, as the cylinder's.
+    fit::LmProblem<6> P;
+    P.cost = [&](const std::vector<double>& p) {
       const Vec3 a = perturbedAxis(A0, B1, B2, p[0], p[1]);
       const Vec3 c = C0 + B1 * p[2] + B2 * p[3];
       const double cs = 1.0 / std::sqrt(1.0 + p[5] * p[5]);
-      for (size_t i = 0; i < pts.size(); ++i) {
-        const Vec3 d = pts[i] - c;
+      double s = 0;
+      for (const Vec3& q : pts) {
+        const Vec3 d = q - c;
         const double h = dot(d, a);
-        res[i] = (norm(d - a * h) - (p[4] + p[5] * h)) * cs;
+        const double res = (norm(d - a * h) - (p[4] + p[5] * h)) * cs;
+        s += res * res;
       }
+      return s;
     };
-    auto rebase = [&](const std::vector<double>& p) {
+    P.normal = [&](const std::vector<double>& p, fit::LmProblem<6>::Matrix& JtJ, fit::LmProblem<6>::Vector& g) {
+      const auto [a, da0, da1, c] = localAxis(A0, B1, B2, C0, p);
+      const double tt = p[5], cs = 1.0 / std::sqrt(1.0 + tt * tt), cs3 = cs * cs * cs;
+      accumulateNormal<6>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
+        const double e = rho - (p[4] + tt * h);
+        // d e = d rho - t dh; dh/da[s] = s.d, dh/dc[s] = -a.s.
+        auto de_da = [&](const Vec3& s) { return -h * dot(u, s) - dot(u, a) * dot(s, d) - tt * dot(s, d); };
+        auto de_dc = [&](const Vec3& s) { return -dot(u, s) + dot(u, a) * dot(a, s) + tt * dot(a, s); };
+        J << de_da(da0) * cs, de_da(da1) * cs, de_dc(B1) * cs, de_dc(B2) * cs, -cs, -h * cs - e * tt * cs3;
+        return e * cs;
+      });
+    };
+    P.rebase = [&](const std::vector<double>& p) {
       A0 = perturbedAxis(A0, B1, B2, p[0], p[1]);
       C0 = C0 + B1 * p[2] + B2 * p[3];
       basis(A0, B1, B2);
       return std::vector<double>{0, 0, 0, 0, p[4], p[5]};
     };
-    x = fit::levenbergMarquardt(x, pts.size(), residual, rebase);
+    const std::vector<double> x = fit::lmMinimize(P, {0, 0, 0, 0, r0, t}, stop);
     const Vec3 a = perturbedAxis(A0, B1, B2, x[0], x[1]);
     const Vec3 c = C0 + B1 * x[2] + B2 * x[3];
     const double r0f = x[4], tf = x[5];

@@ -32,7 +32,7 @@ std::vector<double> lmMinimize(const LmProblem<N>& P, std::vector<double> x, con
   typename LmProblem<N>::Matrix JtJ;
   typename LmProblem<N>::Vector g;
   int iter = 0;
-  while (iter < o.max_iter && f > 0 && std::isfinite(f)) {
+  while (iter < o.max_iter && f > o.abs_cost && std::isfinite(f)) {
     P.normal(x, JtJ, g);
     if (additive) ++iter;
     bool taken = false;
@@ -55,11 +55,12 @@ std::vector<double> lmMinimize(const LmProblem<N>& P, std::vector<double> x, con
       }
       const double fn = P.cost(xn);
       if (std::isfinite(fn) && fn < f) {
-        const bool small = additive ? (f - fn) / f < o.rel_tol : f - fn <= o.rel_tol * (1 + f);
+        const bool small = (additive ? (f - fn) / f < o.rel_tol : f - fn <= o.rel_tol * (1 + f)) ||
+                           f - fn <= o.noise_decrease * std::sqrt(f);
         x = P.rebase ? P.rebase(xn) : xn;
         f = P.rebase ? P.cost(x) : fn;
         lambda = std::max(additive ? lambda / 10 : lambda * 0.3, 1e-12);
-        if (small || dx.norm() < o.step_tol) return x;
+        if (small || dx.norm() < o.step_tol || f <= o.abs_cost) return x;
         taken = true;
         break;
       }
@@ -74,6 +75,8 @@ std::vector<double> lmMinimize(const LmProblem<N>& P, std::vector<double> x, con
 template std::vector<double> lmMinimize<Eigen::Dynamic>(const LmProblem<Eigen::Dynamic>&, std::vector<double>,
                                                         const LmOptions&);
 template std::vector<double> lmMinimize<4>(const LmProblem<4>&, std::vector<double>, const LmOptions&);
+template std::vector<double> lmMinimize<5>(const LmProblem<5>&, std::vector<double>, const LmOptions&);
+template std::vector<double> lmMinimize<6>(const LmProblem<6>&, std::vector<double>, const LmOptions&);
 template std::vector<double> lmMinimize<7>(const LmProblem<7>&, std::vector<double>, const LmOptions&);
 
 std::vector<double> levenbergMarquardt(std::vector<double> x0, size_t m, const LmResidual& residual,

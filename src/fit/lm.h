@@ -36,12 +36,21 @@ struct LmOptions {
   double diag_add = 0;        // Scaled: added to the damped diagonal
   double rel_tol = 1e-12;     // the stop rule's relative decrease (see LmDamping)
   double step_tol = 1e-14;    // also stop when a taken step is shorter than this (Euclidean)
+  // Round-off of the cost (0: off). A fit whose residuals carry an error
+  // of about e each (the coordinates' round-off) passes abs_cost = m e^2
+  // and noise_decrease = 2 sqrt(m) e: it does not start or go on when the
+  // cost is at most abs_cost (points exactly on the surface, as a CAD
+  // mesh's vertices are), and a taken step lowering the cost by at most
+  // noise_decrease * sqrt(cost) ends it: such "decreases" are noise (the
+  // rebase alone moves the cost by that much) and would run to max_iter.
+  double abs_cost = 0;
+  double noise_decrease = 0;
   double diff_step = 1e-7;    // forward differences: step diff_step * max(1, |x_j|)
 };
 
 // A least-squares problem over parameters x (any representation) with N
-// local step directions (Eigen::Dynamic, or a fixed count: the sphere's 4
-// and the torus's 7 use Eigen's fixed-size factorisation, as measured).
+// local step directions (Eigen::Dynamic, or a fixed count: the sphere's 4,
+// cylinder's 5, cone's 6 and torus's 7 use Eigen's fixed-size factorisation).
 template <int N = Eigen::Dynamic>
 struct LmProblem {
   using Matrix = Eigen::Matrix<double, N, N>;
@@ -59,7 +68,7 @@ struct LmProblem {
 };
 
 // Minimises problem.cost from x0; returns the last taken x (x0 when no step
-// lowered the cost). Deterministic. Instantiated for N = Dynamic, 4 and 7.
+// lowered the cost). Deterministic. Instantiated for N = Dynamic, 4, 5, 6 and 7.
 template <int N>
 std::vector<double> lmMinimize(const LmProblem<N>& problem, std::vector<double> x0, const LmOptions& options = {});
 

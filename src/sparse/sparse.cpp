@@ -101,6 +101,20 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
   // Too few vertices determine nothing (two triangles always fit a cylinder).
   if (pts.size() < prm.min_fit_vertices) return none;
   const double tol = std::max(prm.fit_abs_tol, prm.type_tol_scale * prm.fit_rel_tol * diagonalOf(pts));
+  Typed t;
+  auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
+    t.type = ty;
+    t.fit = *f;
+  };
+  // With type_by_fit a plane within the tolerance wins: no curved fits
+  // (on a plane a cylinder's radius grows without end, to max_iter).
+  if (prm.type_by_fit) {
+    const auto pl = fitPlane(pts);
+    if (pl && pl->rms <= tol) {
+      take(pl, SurfaceType::Plane);
+      return t;
+    }
+  }
   const auto cyl = fitCylinder(pts, nrm, g.n, prm.fit_max_points);
   // With type_by_fit a cylinder within the tolerance needs no cone fit.
   const bool cyl_fits = prm.type_by_fit && cyl && cyl->rms <= tol;
@@ -109,11 +123,6 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
   const bool through_centre = std::fabs(g.rho) < prm.min_cone_rho;
   const auto cone =
       cyl_fits || (prm.type_by_fit && through_centre) ? std::nullopt : fitCone(pts, nrm, g.n, prm.fit_max_points);
-  Typed t;
-  auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
-    t.type = ty;
-    t.fit = *f;
-  };
   if (!prm.type_by_fit) {
     const bool great = std::fabs(g.rho) < prm.great_circle_rho;
     if (great ? bool(cyl) : !cone) {
@@ -121,11 +130,6 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
     } else {
       take(cone, SurfaceType::Cone);
     }
-    return t;
-  }
-  const auto pl = fitPlane(pts);
-  if (pl && pl->rms <= tol) {
-    take(pl, SurfaceType::Plane);
     return t;
   }
   if (cyl && (cyl->rms <= tol || !cone || cone->rms >= prm.cone_rms_gain * cyl->rms)) take(cyl, SurfaceType::Cylinder);

@@ -54,5 +54,32 @@ TEST(Lm, StartAtTheMinimumStaysThere) {
   EXPECT_EQ(fit::levenbergMarquardt({3.0}, 2, res), std::vector<double>{3.0});
 }
 
+TEST(Lm, RoundOffStopsEndTheRunEarly) {
+  // Rosenbrock again, counting cost evaluations: a start whose cost is at
+  // most abs_cost is returned as it is; a large noise_decrease ends the run
+  // at its first taken step.
+  int evals = 0;
+  auto res = [&](const std::vector<double>& x, std::vector<double>& r) {
+    ++evals;
+    r[0] = 10 * (x[1] - x[0] * x[0]);
+    r[1] = 1 - x[0];
+  };
+  fit::LmOptions o;
+  o.max_iter = 200;
+  o.abs_cost = 25;  // the start's cost is 24.2
+  EXPECT_EQ(fit::levenbergMarquardt({-1.2, 1.0}, 2, res, {}, {}, o), (std::vector<double>{-1.2, 1.0}));
+  EXPECT_LE(evals, 1);
+  o.abs_cost = 0;
+  evals = 0;
+  const std::vector<double> full = fit::levenbergMarquardt({-1.2, 1.0}, 2, res, {}, {}, o);
+  const int full_evals = evals;
+  o.noise_decrease = 1e6;
+  evals = 0;
+  const std::vector<double> one = fit::levenbergMarquardt({-1.2, 1.0}, 2, res, {}, {}, o);
+  EXPECT_LT(evals, full_evals / 4);
+  EXPECT_NE(one, full);
+  EXPECT_NEAR(full[0], 1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace cadseg
