@@ -260,10 +260,10 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
     };
     P.normal = [&](const std::vector<double>& p, fit::LmProblem<5>::Matrix& JtJ, fit::LmProblem<5>::Vector& g) {
       const auto [a, da0, da1, c] = localAxis(A0, B1, B2, C0, p);
-      // d rho = u . dw; dw/da[t] = -t h - a (t.d); dw/dc[t] = -t + a (a.t).
-      accumulateNormal<5>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
-        J << -h * dot(u, da0) - dot(u, a) * dot(da0, d), -h * dot(u, da1) - dot(u, a) * dot(da1, d),
-            -dot(u, B1) + dot(u, a) * dot(a, B1), -dot(u, B2) + dot(u, a) * dot(a, B2), -1.0;
+      // d rho = u . dw with dw/da[t] = -t h - a (t.d), dw/dc[t] = -t + a (a.t)
+      // and u . a = 0.
+      accumulateNormal<5>(pts, c, a, JtJ, g, [&](const Vec3&, double h, double rho, const Vec3& u, auto& J) {
+        J << -h * dot(u, da0), -h * dot(u, da1), -dot(u, B1), -dot(u, B2), -1.0;
         return rho - p[4];
       });
     };
@@ -339,8 +339,9 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
       accumulateNormal<6>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
         const double e = rho - (p[4] + tt * h);
         // d e = d rho - t dh; dh/da[s] = s.d, dh/dc[s] = -a.s.
-        auto de_da = [&](const Vec3& s) { return -h * dot(u, s) - dot(u, a) * dot(s, d) - tt * dot(s, d); };
-        auto de_dc = [&](const Vec3& s) { return -dot(u, s) + dot(u, a) * dot(a, s) + tt * dot(a, s); };
+        // (u . a = 0; the centre's steps B1, B2 are across the axis: a . B = 0 up to the tilt.)
+        auto de_da = [&](const Vec3& s) { return -h * dot(u, s) - tt * dot(s, d); };
+        auto de_dc = [&](const Vec3& s) { return -dot(u, s) + tt * dot(a, s); };
         J << de_da(da0) * cs, de_da(da1) * cs, de_dc(B1) * cs, de_dc(B2) * cs, -cs, -h * cs - e * tt * cs3;
         return e * cs;
       });
