@@ -5,12 +5,40 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
+#if defined(__linux__) && defined(__GLIBC__)
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+#endif
 
 #include "cadseg/error.h"
 #include "cadseg/version.h"
 #include "cli.h"
 
+namespace {
+
+// Large arrays on transparent huge pages: glibc's malloc asks for them when
+// its tunable glibc.malloc.hugetlb=1 is set, which it reads at start only,
+// so the process restarts itself once with it (a user's own setting of it,
+// 0 included, is kept). Page faults were a fifth of a 1M-triangle run's CPU
+// time (bench/README.md). A failed restart runs on as it is.
+void preferHugePages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  const char* t = std::getenv("GLIBC_TUNABLES");
+  if (t && std::strstr(t, "glibc.malloc.hugetlb")) return;
+  const std::string v = (t && *t ? std::string(t) + ":" : std::string()) + "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", v.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  preferHugePages(argv);
   using namespace cadseg::cli;
   CLI::App app{"cadseg — segment CAD triangle meshes into planes, cylinders, cones and blend regions\n"
                "(Xiao, Lin, Xian, Gao: CAD mesh model segmentation by clustering, 2011, and beyond).\n"
