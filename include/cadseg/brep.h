@@ -25,7 +25,14 @@
 //     warnings; no B-spline surfaces yet;
 //   - edges are shared between faces by construction (no sewing); the faces
 //     form a shell, a solid (BRepBuilderAPI_MakeSolid + ShapeFix_Solid) when
-//     the mesh is closed; BRepCheck_Analyzer decides "valid".
+//     the mesh is closed; BRepCheck_Analyzer decides "valid";
+//   - a fallback round (regions faceted because their face failed, or
+//     because their edges stay free after sewing) rebuilds only what it
+//     touches: the newly faceted regions' boundary vertices (projected again
+//     onto their remaining analytic neighbours), the chains through a moved
+//     vertex or beside those regions, the faces on them, and any kept
+//     neighbour face that no longer checks; the round-trip labelling asks one
+//     classifier per face (BRepTopAdaptor_FClass2d), made once.
 // Same mesh + segmentation + params => byte-identical STEP and JSON.
 #pragma once
 #include <cstdint>

@@ -14,6 +14,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
+#include <TopTools_MapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
@@ -28,97 +29,6 @@
 namespace cadseg {
 namespace brep {
 namespace {
-
-// One construction round for a given faceted set.
-struct Round {
-  std::vector<Vec3> pos;
-  std::vector<TopoDS_Face> faces;
-  std::vector<uint32_t> faces_per_region;
-  std::vector<int32_t> failed;  // analytic regions whose face failed
-  std::vector<std::string> why;
-  std::vector<TopoDS_Face> region_face;  // per label: the analytic face (null if faceted)
-  EdgeCounts counts;
-  size_t skipped = 0;
-};
-
-struct Context {
-  const Mesh& mesh;
-  const Topology& topo;
-  const std::vector<std::vector<uint32_t>>& faces_of;  // per label
-  const std::vector<Primitive>& prim;                  // per label (Freeform when none)
-  const BrepParams& params;
-  double tol;
-};
-
-std::vector<Vec3> projectedPositions(const Context& c, const std::vector<uint8_t>& faceted) {
-  std::vector<Vec3> pos = c.mesh.positions;
-  std::vector<const Primitive*> prims;
-  for (size_t v = 0; v < pos.size(); ++v) {
-    if (!c.topo.on_boundary[v]) continue;
-    prims.clear();
-    for (int32_t l : c.topo.labels_at[v])
-      if (!faceted[l]) prims.push_back(&c.prim[l]);
-    pos[v] = projectOnto(prims, pos[v], c.params.projection_iterations, c.params.projection_damping);
-  }
-  return pos;
-}
-
-// A point and outward normal of the label's largest triangle.
-void sample(const Mesh& m, const std::vector<uint32_t>& faces, Vec3* p, Vec3* n) {
-  double best = -1;
-  for (uint32_t f : faces) {
-    const Vec3 c = cross(m.corner(f, 1) - m.corner(f, 0), m.corner(f, 2) - m.corner(f, 0));
-    if (norm(c) > best) {
-      best = norm(c);
-      *n = normalized(c);
-      *p = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0;
-    }
-  }
-}
-
-Round buildRound(const Context& c, const std::vector<uint8_t>& faceted) {
-  Round r;
-  const size_t nl = c.faces_of.size();
-  r.pos = projectedPositions(c, faceted);
-  EdgeBuilder eb(r.pos, c.tol);
-  std::vector<std::vector<TopoDS_Edge>> chain_edges;
-  for (const Chain& ch : c.topo.chains) {
-    const bool poly = faceted[ch.left] || (ch.right >= 0 && faceted[ch.right]);
-    chain_edges.push_back(eb.chainEdges(ch, poly));
-  }
-  r.faces_per_region.assign(nl, 0);
-  r.region_face.assign(nl, TopoDS_Face());
-  for (size_t l = 0; l < nl; ++l) {
-    if (c.faces_of[l].empty()) continue;
-    if (faceted[l]) {
-      const auto fs = facetedFaces(c.mesh, c.faces_of[l], r.pos, eb, &r.skipped);
-      r.faces.insert(r.faces.end(), fs.begin(), fs.end());
-      r.faces_per_region[l] = uint32_t(fs.size());
-      continue;
-    }
-    Vec3 p, n;
-    sample(c.mesh, c.faces_of[l], &p, &n);
-    const Handle(Geom_Surface) surf = makeSurface(c.prim[l], p);
-    std::string why;
-    TopoDS_Face f;
-    if (!surf.IsNull()) {
-      const bool flip = !normalAgrees(surf, p, n);
-      f = analyticFace(surf, regionLoops(c.topo, int32_t(l), chain_edges), flip, c.tol, &why);
-    } else {
-      why = "OCCT has no such surface";
-    }
-    if (f.IsNull()) {
-      r.failed.push_back(int32_t(l));
-      r.why.push_back(why);
-      continue;
-    }
-    r.faces.push_back(f);
-    r.region_face[l] = f;
-    r.faces_per_region[l] = 1;
-  }
-  r.counts = eb.counts;
-  return r;
-}
 
 // Faces with a free edge (an edge used by one face only; seams are used
 // twice by their face).
@@ -140,7 +50,7 @@ std::vector<TopoDS_Face> facesWithFreeEdges(const TopoDS_Shape& s) {
 // split), sewing at sew_tol joins the copies again. *open_shells: shells
 // left with free edges; *suspects: the input faces left with free edges after sewing.
 TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, double sew_tol, size_t* open_shells,
-                      std::vector<TopoDS_Face>* suspects) {
+                      std::vector<TopoDS_Face>* suspects, std::vector<TopoDS_Shape>* images) {
   BRep_Builder b;
   TopoDS_Shell shell;
   b.MakeShell(shell);
@@ -148,20 +58,18 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, do
   TopoDS_Shape joined = shell;
   *open_shells = 0;
   suspects->clear();
+  images->assign(faces.begin(), faces.end());
   if (!facesWithFreeEdges(shell).empty()) {
     BRepBuilderAPI_Sewing sew(sew_tol);
     for (const TopoDS_Face& f : faces) sew.Add(f);
     sew.Perform();
     joined = sew.SewedShape();
     // The input faces whose sewn image still has a free edge.
-    const std::vector<TopoDS_Face> still = facesWithFreeEdges(joined);
-    for (const TopoDS_Face& f : faces) {
-      const TopoDS_Shape img = sew.IsModified(f) ? sew.Modified(f) : TopoDS_Shape(f);
-      for (const TopoDS_Face& g : still)
-        if (g.IsSame(img)) {
-          suspects->push_back(f);
-          break;
-        }
+    TopTools_MapOfShape still;
+    for (const TopoDS_Face& g : facesWithFreeEdges(joined)) still.Add(g);
+    for (size_t i = 0; i < faces.size(); ++i) {
+      if (sew.IsModified(faces[i])) (*images)[i] = sew.Modified(faces[i]);
+      if (still.Contains((*images)[i])) suspects->push_back(faces[i]);
     }
   }
   TopoDS_Shape shells = joined;
@@ -199,30 +107,35 @@ void facet(int32_t l, const Segmentation& seg, const std::string& why, std::vect
 // Rounds until every analytic face builds and, on a closed mesh, every shell
 // closes; each round facets at least one more region, so this ends.
 TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
-                       std::vector<std::string>* warnings) {
+                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face) {
+  Construction build(ctx);
   for (;;) {
-    *round = buildRound(ctx, *faceted);
+    *round = build.update(*faceted);
     for (size_t i = 0; i < round->failed.size(); ++i) facet(round->failed[i], seg, round->why[i], faceted, warnings);
     if (!round->failed.empty()) continue;
     size_t open = 0;
     std::vector<TopoDS_Face> suspects;
+    std::vector<TopoDS_Shape> images;
     TopoDS_Shape shape;
     try {
-      shape = assemble(round->faces, ctx.topo.closed, 10 * ctx.tol, &open, &suspects);
+      shape = assemble(round->faces, ctx.topo.closed, 10 * ctx.tol, &open, &suspects, &images);
     } catch (const Standard_Failure& e) {
       throw Error(std::string("brep: OCCT failed to assemble the faces: ") + e.GetMessageString());
     }
     bool more = false;
-    if (open && ctx.topo.closed)
+    if (open && ctx.topo.closed) {
+      TopTools_MapOfShape suspect;
+      for (const TopoDS_Face& f : suspects) suspect.Add(f);
       for (size_t l = 0; l < round->region_face.size(); ++l)
-        for (const TopoDS_Face& f : suspects)
-          if (!round->region_face[l].IsNull() && f.IsSame(round->region_face[l])) {
-            facet(int32_t(l), seg, "its edges stay free after sewing", faceted, warnings);
-            more = true;
-            break;
-          }
+        if (!round->region_face[l].IsNull() && suspect.Contains(round->region_face[l])) {
+          facet(int32_t(l), seg, "its edges stay free after sewing", faceted, warnings);
+          more = true;
+        }
+    }
     if (more) continue;
     if (open) warnings->push_back(std::to_string(open) + " shell(s) of the B-rep not closed (free edges), kept as shells");
+    label_of_face->Clear();
+    for (size_t i = 0; i < images.size(); ++i) label_of_face->Bind(images[i], round->face_label[i]);
     return shape;
   }
 }
@@ -278,7 +191,8 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   res.closed = topo.closed;
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
-  const TopoDS_Shape shape = brep::construct(ctx, seg, &faceted, &round, &res.warnings);
+  auto data = std::make_shared<BrepShapeData>();
+  const TopoDS_Shape shape = brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
   if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
   res.valid = BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
@@ -325,7 +239,6 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   if (params.label_triangles) brep::labelTriangles(mesh, topo, round.region_face, prim, res.curve_tolerance, &res.face_of_triangle);
   for (int32_t& l : res.face_of_triangle)
     if (l == nr) l = -1;
-  auto data = std::make_shared<BrepShapeData>();
   data->shape = shape;
   res.shape = std::move(data);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

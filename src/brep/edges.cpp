@@ -77,10 +77,20 @@ TopoDS_Edge EdgeBuilder::segment(uint32_t a, uint32_t b) {
     const uint32_t lo = std::min(a, b), hi = std::max(a, b);
     BRepBuilderAPI_MakeEdge me(vertex(lo), vertex(hi));
     it = segs_.emplace(k, me.IsDone() ? me.Edge() : TopoDS_Edge()).first;
+    segs_at_[lo].push_back(k);
+    segs_at_[hi].push_back(k);
     counts.polyline++;
   }
   if (it->second.IsNull()) return it->second;
   return a < b ? it->second : TopoDS::Edge(it->second.Reversed());
+}
+
+void EdgeBuilder::forget(uint32_t v) {
+  verts_.erase(v);
+  auto it = segs_at_.find(v);
+  if (it == segs_at_.end()) return;
+  for (uint64_t k : it->second) segs_.erase(k);  // keys already gone are no-ops
+  segs_at_.erase(it);
 }
 
 bool EdgeBuilder::curveEdge(const Chain& ch, TopoDS_Edge* e) {

@@ -81,14 +81,14 @@ bool normalAgrees(const Handle(Geom_Surface)& surf, const Vec3& p, const Vec3& n
   return d.X() * n.x + d.Y() * n.y + d.Z() * n.z >= 0;
 }
 
-std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t region,
+std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t region, const std::vector<uint32_t>& chains,
                                                   const std::vector<std::vector<TopoDS_Edge>>& chain_edges) {
   struct Use {
     uint32_t from, to;
     std::vector<TopoDS_Edge> edges;
   };
   std::vector<Use> uses;
-  for (size_t c = 0; c < t.chains.size(); ++c) {
+  for (uint32_t c : chains) {
     const Chain& ch = t.chains[c];
     if (ch.left == region) uses.push_back({ch.verts.front(), ch.verts.back(), chain_edges[c]});
     if (ch.right == region) {

@@ -1,6 +1,7 @@
 // Internals of the B-rep export (beyond the paper), shared by src/brep/*.cpp.
 #pragma once
 #include <Geom_Surface.hxx>
+#include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "cadseg/brep.h"
@@ -19,6 +21,10 @@ namespace cadseg {
 
 struct BrepShapeData {
   TopoDS_Shape shape;
+  // Each face of shape (IsSame) -> the index of its region in
+  // BrepResult::regions (= its label); faces missing were remade by OCCT's
+  // shape healing after the construction.
+  TopTools_DataMapOfShapeInteger label_of_face;
 };
 
 namespace brep {
@@ -63,6 +69,11 @@ class EdgeBuilder {
   // The chain's edges, oriented along chain.verts: one curve, or the mesh
   // polyline when `polyline` (or when no curve can be made).
   std::vector<TopoDS_Edge> chainEdges(const Chain& ch, bool polyline);
+  // Drops the vertex v and the segments at it (v has moved: they are made
+  // again, at its new position, when next asked for).
+  void forget(uint32_t v);
+  // Segments made and not forgotten (the polyline edge count).
+  size_t segments() const { return segs_.size(); }
   EdgeCounts counts;
 
  private:
@@ -71,14 +82,16 @@ class EdgeBuilder {
   double tol_;
   std::map<uint32_t, TopoDS_Vertex> verts_;
   std::map<uint64_t, TopoDS_Edge> segs_;  // key (min, max), stored min -> max
+  std::unordered_map<uint32_t, std::vector<uint64_t>> segs_at_;  // vertex -> keys of its segments
 };
 
 // Faces (src/brep/faces.cpp). The region's surface in input units, null
 // when OCCT has no such surface (freeform, a lemon torus). ref: a point near
 // the region, to place the cone's reference circle.
 Handle(Geom_Surface) makeSurface(const Primitive& prim, const Vec3& ref);
-// Oriented loops of a region: each a list of edges, end to start.
-std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t region,
+// Oriented loops of a region: each a list of edges, end to start. chains:
+// the ids of the region's chains (left or right), ascending.
+std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t region, const std::vector<uint32_t>& chains,
                                                   const std::vector<std::vector<TopoDS_Edge>>& chain_edges);
 // One face on surf bounded by loops (mesh orientation: the region on the
 // left seen from outside); flip: the surface's normal points into the
@@ -91,6 +104,54 @@ bool normalAgrees(const Handle(Geom_Surface)& surf, const Vec3& p, const Vec3& n
 // skipped and counted in *skipped.
 std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32_t>& faces,
                                       const std::vector<Vec3>& pos, EdgeBuilder& eb, size_t* skipped);
+
+// The construction rounds (src/brep/rounds.cpp). Labels: region ids, then
+// the unassigned label.
+struct Context {
+  const Mesh& mesh;
+  const Topology& topo;
+  const std::vector<std::vector<uint32_t>>& faces_of;  // per label
+  const std::vector<Primitive>& prim;                  // per label (Freeform when none)
+  const BrepParams& params;
+  double tol;
+};
+struct Round {
+  std::vector<Vec3> pos;                 // boundary vertices projected
+  std::vector<TopoDS_Face> faces;        // in label order
+  std::vector<int32_t> face_label;       // per face: its label
+  std::vector<uint32_t> faces_per_region;
+  std::vector<int32_t> failed;           // analytic labels whose face failed this round
+  std::vector<std::string> why;
+  std::vector<TopoDS_Face> region_face;  // per label: the analytic face (null if faceted)
+  EdgeCounts counts;
+  size_t skipped = 0;                    // degenerate triangles left out of faceted faces
+};
+// Builds the round for a faceted set that only grows between calls: the
+// first call builds everything; later ones re-project the boundary vertices
+// of the newly faceted labels and rebuild only the chains through a moved
+// vertex or beside a newly faceted label and the labels using them.
+class Construction {
+ public:
+  explicit Construction(const Context& c);
+  const Round& update(const std::vector<uint8_t>& faceted);
+
+ private:
+  void project(uint32_t v, const std::vector<uint8_t>& faceted, std::vector<uint32_t>* moved);
+  void buildChain(uint32_t i, const std::vector<uint8_t>& faceted);
+  void buildLabel(uint32_t l, const std::vector<uint8_t>& faceted);
+  void recheckNeighbours(std::vector<uint32_t> rebuilt, const std::vector<uint8_t>& faceted);
+  const Context& c_;
+  Round round_;
+  EdgeBuilder eb_;
+  std::vector<std::vector<uint32_t>> chains_of_, chains_at_;  // per label / per vertex: chain ids
+  std::vector<std::vector<TopoDS_Edge>> chain_edges_;
+  std::vector<EdgeCounts> chain_kind_;                         // the curve each chain got
+  std::vector<Handle(Geom_Surface)> surf_;
+  std::vector<uint8_t> flip_, surf_made_, prev_;
+  std::vector<size_t> skipped_;
+  std::vector<std::vector<TopoDS_Face>> faceted_faces_;
+  std::vector<const Primitive*> prims_;
+};
 
 // Round trip (src/brep/labels.cpp): per triangle, the label of the B-rep
 // face its centroid lies on, among the labels of its corners (a faceted
