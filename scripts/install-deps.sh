@@ -18,6 +18,7 @@ PKGS=(
   libbenchmark-dev       # benchmarks
   libocct-data-exchange-dev libocct-modeling-algorithms-dev
   libocct-modeling-data-dev libocct-foundation-dev   # STEP -> mesh + ground truth
+  libocct-ocaf-dev       # cadseg brep: the STEP's face names and colours (XCAF documents: TKLCAF)
   clang libclang-rt-14-dev  # libFuzzer and sanitizers
   pybind11-dev python3-dev   # the Python module cadseg (python/, CMake option CADSEG_PYTHON)
   python3-numpy              # its arrays (segment(vertices, faces), results)

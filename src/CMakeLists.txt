@@ -67,6 +67,9 @@ if(CADSEG_HAVE_OCCT)
   target_sources(cadseg_brep PUBLIC FILE_SET HEADERS BASE_DIRS ${CADSEG_INC} FILES ${CADSEG_INC}/cadseg/brep.h)
   target_include_directories(cadseg_brep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(cadseg_brep SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-  target_link_libraries(cadseg_brep PUBLIC cadseg PRIVATE TKSTEP TKXSBase TKBRep TKTopAlgo TKGeomBase TKGeomAlgo
-                        TKG3d TKG2d TKMath TKernel TKShHealing Eigen3::Eigen nlohmann_json::nlohmann_json)
+  # TKXDESTEP TKXCAF (libocct-data-exchange-dev), TKLCAF (libocct-ocaf-dev):
+  # the STEP written and read through XCAF, its faces named and coloured.
+  target_link_libraries(cadseg_brep PUBLIC cadseg PRIVATE TKXDESTEP TKXCAF TKLCAF TKSTEP TKXSBase TKBRep TKTopAlgo
+                        TKGeomBase TKGeomAlgo TKG3d TKG2d TKMath TKernel TKShHealing Eigen3::Eigen
+                        nlohmann_json::nlohmann_json)
 endif()

@@ -47,7 +47,16 @@ int runBrep() {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(encodeBrepJson(r));
   const StepSolidInfo source = g.compare_step.empty() ? StepSolidInfo{} : readStepSolids(g.compare_step);
   writeBrepStep(r, g.prefix + ".step");
-  if (g.check || !g.compare_step.empty()) j["step_readback"] = stepJson(readStepSolids(g.prefix + ".step"));
+  if (g.check || !g.compare_step.empty()) {
+    j["step_readback"] = stepJson(readStepSolids(g.prefix + ".step"));
+    uint32_t named = 0, coloured = 0;
+    for (const StepFaceInfo& f : readStepFaces(g.prefix + ".step")) {
+      named += !f.name.empty();
+      coloured += f.has_color;
+    }
+    j["step_readback"]["named_faces"] = named;
+    j["step_readback"]["coloured_faces"] = coloured;
+  }
   if (!g.compare_step.empty()) j["source_step"] = stepJson(source);
   writeFileAtomic(g.prefix + ".brep.json", j.dump(2) + "\n");
   // Round trip: each triangle labelled by the B-rep face its centroid lies on.
@@ -77,7 +86,9 @@ CommandRegistrar reg{
            "fitted plane, cylinder, cone, sphere or torus, bounded by the region's boundary projected onto its "
            "neighbours' surfaces (edges: exact lines and circles where the points lie on one, else B-splines); "
            "freeform regions and faces that cannot be built are kept as their triangles (faceted, named in the "
-           "warnings). A solid where the mesh is closed, else a shell. Writes PREFIX.step (AP214) and "
+           "warnings). A solid where the mesh is closed, else a shell. Writes PREFIX.step (AP214; each face named region_<id>_<type>, "
+           "region_<id>_<type>_faceted for a faceted region's triangles, and coloured by type as `cadseg view` "
+           "colours types, faceted faces grey) and "
            "PREFIX.roundtrip.txt ('<region> <type>' per triangle: the B-rep face its centroid lies on, for `cadseg eval`) and PREFIX.brep.json: valid (BRepCheck_Analyzer), closed, solids, shells, faces by type, faceted regions, "
            "edge curve counts, B-rep and mesh volume, mesh->B-rep max/mean distance (mesh vertices to their "
            "region's surface), the largest boundary-vertex shift, per region its faces, type, surface parameters and "
@@ -98,8 +109,8 @@ CommandRegistrar reg{
            ->capture_default_str()
            ->check(CLI::Range(0.0, 1.0));
        c->add_flag("--check", g.check,
-                   "Read PREFIX.step back with OCCT and record its solids, faces, validity and volume in the JSON "
-                   "(step_readback)");
+                   "Read PREFIX.step back with OCCT and record its solids, faces, validity, volume and the faces "
+                   "that carry a name and a colour in the JSON (step_readback)");
        c->add_option("--compare-step", g.compare_step,
                      "A source STEP of the same part: its solids, faces, validity and volume go in the JSON "
                      "(source_step), next to step_readback")

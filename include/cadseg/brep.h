@@ -32,9 +32,12 @@
 //     onto their remaining analytic neighbours), the chains through a moved
 //     vertex or beside those regions, the faces on them, and any kept
 //     neighbour face that no longer checks; the round-trip labelling asks one
-//     classifier per face (BRepTopAdaptor_FClass2d), made once.
+//     classifier per face (BRepTopAdaptor_FClass2d), made once;
+//   - in the STEP every face is named (brepFaceName) and coloured by its
+//     region's type (brepFaceColor) through OCCT's XCAF.
 // Same mesh + segmentation + params => byte-identical STEP and JSON.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -100,8 +103,29 @@ struct BrepResult {
 BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams& params = {});
 
 // Writes the B-rep as STEP AP214 to path (through a temporary file renamed
-// into place; nothing is left at path on failure). Throws cadseg::Error.
+// into place; nothing is left at path on failure), each face named
+// brepFaceName and coloured brepFaceColor (STEPCAFControl_Writer, names of
+// sub-shapes on). Throws cadseg::Error.
 void writeBrepStep(const BrepResult& r, const std::string& path);
+// A B-rep face's name in the STEP: `region_<id>_<type>` as the other exports
+// name regions (cadseg/export.h), `region_<id>_<type>_faceted` for each
+// triangle of a faceted region, `unassigned` for faces of no region.
+std::string brepFaceName(int32_t region, SurfaceType type, bool faceted);
+// Its colour (sRGB 0..255): the type colours of `cadseg view` (plane
+// 140,158,191; cylinder 64,191,89; cone 191,89,217; sphere 242,140,51;
+// torus 242,217,64; freeform 230,77,77); faceted faces grey 128,128,128.
+std::array<uint8_t, 3> brepFaceColor(SurfaceType type, bool faceted);
+// The faces of a STEP file read back with OCCT's XCAF reader, in the
+// shape's order: name ("" when none), colour (has_color false when none;
+// sRGB rounded to 0..255) and surface kind ("plane", "cylinder", "cone",
+// "sphere", "torus", "bspline" or "other"). Throws cadseg::Error.
+struct StepFaceInfo {
+  std::string name;
+  bool has_color = false;
+  std::array<uint8_t, 3> rgb{};
+  std::string surface;
+};
+std::vector<StepFaceInfo> readStepFaces(const std::string& path);
 // A STEP file read back with OCCT: its solids, BRepCheck validity and
 // volume (BRepGProp). For checking what writeBrepStep wrote, or comparing
 // with a source STEP. Throws cadseg::Error when OCCT cannot read the file.

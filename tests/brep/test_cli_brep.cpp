@@ -31,6 +31,8 @@ TEST(BrepCli, DemoPartGivesAValidSolidStepThatReadsBack) {
   EXPECT_TRUE(j["step_readback"]["valid"].get<bool>());
   EXPECT_NEAR(j["step_readback"]["volume"].get<double>(), j["brep_volume"].get<double>(),
               1e-6 * j["brep_volume"].get<double>());
+  EXPECT_EQ(j["step_readback"]["named_faces"].get<int>(), j["faces"].get<int>());
+  EXPECT_EQ(j["step_readback"]["coloured_faces"].get<int>(), j["faces"].get<int>());
   EXPECT_TRUE(std::filesystem::exists(prefix + ".roundtrip.txt"));
 }
 
