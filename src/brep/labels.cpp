@@ -1,22 +1,24 @@
 // B-rep export, beyond the paper: the round-trip labelling — each input
 // triangle gets the B-rep face its centroid lies on (projected onto the
 // face's surface and classified inside its trimming loops), nearest first.
-// Each face's classifier is made once (BRepTopAdaptor_FClass2d: its loops
-// sampled in (u, v) once, OCCT's exact classifier only for points within
-// tolerance of them), not per query: per query the exact classifier
-// re-bounds and intersects every edge of the face, which made the labelling
-// O(boundary triangles x face edges) (30 s of 40 on a 58k-triangle part).
-#include <BRepBuilderAPI_Copy.hxx>
-#include <BRepLib.hxx>
-#include <BRepTopAdaptor_FClass2d.hxx>
-#include <Geom_Plane.hxx>
-#include <TopExp_Explorer.hxx>
-#include <TopoDS.hxx>
+// Each face's loops are sampled once into (u, v) polygons, each edge's
+// pcurve within the tolerance (GCPnts_QuasiUniformDeflection); a centroid
+// is on the face when its (u, v) is inside them (even-odd over all loops)
+// or within the tolerance of one, as OCCT's classifier's IN or ON. That
+// classifier (BRepClass_FaceClassifier) re-bounds and intersects every edge
+// of the face per query: asked per centroid it made the labelling 30 of the
+// 40 s of a 58k-triangle part, and asked only for centroids near a loop it
+// still cost more than the rest of the construction.
+#include <BRepAdaptor_Curve2d.hxx>
 #include <BRep_Tool.hxx>
+#include <GCPnts_QuasiUniformDeflection.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -25,15 +27,70 @@
 namespace cadseg::brep {
 namespace {
 
-// The face to classify against: a planar face's edges carry no stored pcurve
-// (OCCT projects each edge onto the plane whenever it is asked for one), so
-// a copy with them stored; other faces as they are.
-TopoDS_Face classifiable(const TopoDS_Face& f) {
-  if (Handle(Geom_Plane)::DownCast(BRep_Tool::Surface(f)).IsNull()) return f;
-  const TopoDS_Face c = TopoDS::Face(BRepBuilderAPI_Copy(f).Shape());
-  for (TopExp_Explorer ex(c, TopAbs_EDGE); ex.More(); ex.Next()) BRepLib::BuildPCurveForEdgeOnPlane(TopoDS::Edge(ex.Current()), c);
-  return c;
-}
+struct UV {
+  double u, v;
+};
+
+enum class Where { In, Out, Near };
+
+// A face's loops as (u, v) segments, and their bounding box.
+class FacePolygons {
+ public:
+  FacePolygons(const TopoDS_Face& face, double tol) : tol_(tol) {
+    TopoDS_Face f = face;
+    f.Orientation(TopAbs_FORWARD);
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(e)) continue;  // a pole: a point in 3-D, a segment in (u, v)
+      const BRepAdaptor_Curve2d c(e, f);
+      std::vector<UV> pts;
+      GCPnts_QuasiUniformDeflection d(c, tol, c.FirstParameter(), c.LastParameter());
+      const int n = d.IsDone() ? d.NbPoints() : 0;
+      if (n >= 2) {
+        for (int i = 1; i <= n; ++i) pts.push_back(uv(c.Value(d.Parameter(i))));
+      } else {
+        for (int i = 0; i <= 64; ++i)
+          pts.push_back(uv(c.Value(c.FirstParameter() + (c.LastParameter() - c.FirstParameter()) * i / 64.0)));
+      }
+      for (size_t i = 0; i + 1 < pts.size(); ++i) seg_.push_back({pts[i], pts[i + 1]});
+    }
+    lo_ = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    hi_ = {-lo_.u, -lo_.v};
+    for (const auto& s : seg_)
+      for (const UV& p : {s.a, s.b}) {
+        lo_ = {std::min(lo_.u, p.u), std::min(lo_.v, p.v)};
+        hi_ = {std::max(hi_.u, p.u), std::max(hi_.v, p.v)};
+      }
+  }
+
+  // In: inside the loops (no loops: the whole surface); Near: within tol of one.
+  Where locate(const UV& p) const {
+    if (seg_.empty()) return Where::In;
+    if (p.u < lo_.u - tol_ || p.u > hi_.u + tol_ || p.v < lo_.v - tol_ || p.v > hi_.v + tol_) return Where::Out;
+    bool inside = false;
+    const double t2 = tol_ * tol_;
+    for (const auto& s : seg_) {
+      if ((s.a.v > p.v) != (s.b.v > p.v)) {
+        const double x = s.a.u + (p.v - s.a.v) * (s.b.u - s.a.u) / (s.b.v - s.a.v);
+        if (x > p.u) inside = !inside;
+      }
+      const double du = s.b.u - s.a.u, dv = s.b.v - s.a.v, l2 = du * du + dv * dv;
+      const double t = l2 > 0 ? std::clamp(((p.u - s.a.u) * du + (p.v - s.a.v) * dv) / l2, 0.0, 1.0) : 0.0;
+      const double eu = s.a.u + du * t - p.u, ev = s.a.v + dv * t - p.v;
+      if (eu * eu + ev * ev <= t2) return Where::Near;
+    }
+    return inside ? Where::In : Where::Out;
+  }
+
+ private:
+  static UV uv(const gp_Pnt2d& q) { return {q.X(), q.Y()}; }
+  struct Seg {
+    UV a, b;
+  };
+  double tol_;
+  std::vector<Seg> seg_;
+  UV lo_{}, hi_{};
+};
 
 }  // namespace
 
@@ -41,7 +98,7 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
                     const std::vector<Primitive>& prim, double tol, std::vector<int32_t>* out) {
   out->assign(mesh.numFaces(), -1);
   std::vector<Handle(ShapeAnalysis_Surface)> sas(region_face.size());
-  std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> cls(region_face.size());
+  std::vector<std::unique_ptr<FacePolygons>> poly(region_face.size());
   std::vector<int32_t> cand;
   for (size_t f = 0; f < mesh.numFaces(); ++f) {
     const int32_t own = topo.label[f];
@@ -64,12 +121,10 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
       try {
         if (sas[l].IsNull()) {
           sas[l] = new ShapeAnalysis_Surface(BRep_Tool::Surface(region_face[l]));
-          cls[l] = std::make_unique<BRepTopAdaptor_FClass2d>(classifiable(region_face[l]), tol);
+          poly[l] = std::make_unique<FacePolygons>(region_face[l], tol);
         }
         const gp_Pnt2d uv = sas[l]->ValueOfUV(p, tol);
-        // No shift by periods: the (u, v) of the projection is the face's.
-        const TopAbs_State st = cls[l]->Perform(uv, Standard_False);
-        if (st != TopAbs_IN && st != TopAbs_ON) continue;
+        if (poly[l]->locate({uv.X(), uv.Y()}) == Where::Out) continue;
       } catch (const Standard_Failure&) {
         continue;
       }
