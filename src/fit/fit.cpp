@@ -259,7 +259,8 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
       return s;
     };
     P.normal = [&](const std::vector<double>& p, fit::LmProblem<5>::Matrix& JtJ, fit::LmProblem<5>::Vector& g) {
-      const auto [a, da0, da1, c] = localAxis(A0, B1, B2, C0, p);
+      const LocalAxis L = localAxis(A0, B1, B2, C0, p);
+      const Vec3 a = L.a, da0 = L.da0, da1 = L.da1, c = L.c;  // named: lambdas capture no structured bindings (C++17)
       // d rho = u . dw with dw/da[t] = -t h - a (t.d), dw/dc[t] = -t + a (a.t)
       // and u . a = 0.
       accumulateNormal<5>(pts, c, a, JtJ, g, [&](const Vec3&, double h, double rho, const Vec3& u, auto& J) {
@@ -334,7 +335,8 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
       return s;
     };
     P.normal = [&](const std::vector<double>& p, fit::LmProblem<6>::Matrix& JtJ, fit::LmProblem<6>::Vector& g) {
-      const auto [a, da0, da1, c] = localAxis(A0, B1, B2, C0, p);
+      const LocalAxis L = localAxis(A0, B1, B2, C0, p);
+      const Vec3 a = L.a, da0 = L.da0, da1 = L.da1, c = L.c;  // named: lambdas capture no structured bindings (C++17)
       const double tt = p[5], cs = 1.0 / std::sqrt(1.0 + tt * tt), cs3 = cs * cs * cs;
       accumulateNormal<6>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
         const double e = rho - (p[4] + tt * h);
