@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -161,6 +162,9 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
 
 // Clears OCCT's default message printers once (the library stays silent).
 void quietOcct();
+// Held by every STEP write and read here: OCCT's STEP session settings
+// (Interface_Static) are process-wide.
+std::mutex& stepMutex();
 
 // Signed distance of p to the analytic surface and its gradient (unit).
 double signedDistance(const Primitive& prim, const Vec3& p, Vec3* grad);

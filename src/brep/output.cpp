@@ -35,6 +35,10 @@ void quietOcct() {
   static std::once_flag once;
   std::call_once(once, [] { Message::DefaultMessenger()->ChangePrinters().Clear(); });
 }
+std::mutex& stepMutex() {
+  static std::mutex m;
+  return m;
+}
 }  // namespace brep
 
 std::array<uint8_t, 3> brepFaceColor(SurfaceType type, bool faceted) {
@@ -88,8 +92,7 @@ void writeBrepStep(const BrepResult& r, const std::string& path) {
   const std::string tmp = path + ".partial";
   // OCCT's STEP settings (Interface_Static) are process-wide.
   brep::quietOcct();
-  static std::mutex mutex;
-  std::lock_guard<std::mutex> lock(mutex);
+  std::lock_guard<std::mutex> lock(brep::stepMutex());
   bool ok = false;
   Handle(TDocStd_Document) doc;
   try {

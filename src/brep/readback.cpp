@@ -31,11 +31,6 @@
 namespace cadseg {
 namespace {
 
-std::mutex& stepMutex() {  // OCCT's STEP session settings are process-wide
-  static std::mutex m;
-  return m;
-}
-
 std::string surfaceKind(const TopoDS_Face& f) {
   switch (BRepAdaptor_Surface(f, Standard_False).GetType()) {
     case GeomAbs_Plane: return "plane";
@@ -70,7 +65,7 @@ StepFaceInfo faceInfo(const Handle(XCAFDoc_ShapeTool)& st, const Handle(XCAFDoc_
 
 std::vector<StepFaceInfo> readStepFaces(const std::string& path) {
   brep::quietOcct();
-  std::lock_guard<std::mutex> lock(stepMutex());
+  std::lock_guard<std::mutex> lock(brep::stepMutex());
   std::vector<StepFaceInfo> out;
   const Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
   Handle(TDocStd_Document) doc;
@@ -101,7 +96,7 @@ std::vector<StepFaceInfo> readStepFaces(const std::string& path) {
 
 StepSolidInfo readStepSolids(const std::string& path) {
   brep::quietOcct();
-  std::lock_guard<std::mutex> lock(stepMutex());
+  std::lock_guard<std::mutex> lock(brep::stepMutex());
   StepSolidInfo info;
   try {
     STEPControl_Reader reader;

@@ -341,7 +341,7 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
       accumulateNormal<6>(pts, c, a, JtJ, g, [&](const Vec3& d, double h, double rho, const Vec3& u, auto& J) {
         const double e = rho - (p[4] + tt * h);
         // d e = d rho - t dh; dh/da[s] = s.d, dh/dc[s] = -a.s.
-        // (u . a = 0; the centre's steps B1, B2 are across the axis: a . B = 0 up to the tilt.)
+        // (u . a = 0; a . B1, a . B2 vanish only at zero tilt, so they stay.)
         auto de_da = [&](const Vec3& s) { return -h * dot(u, s) - tt * dot(s, d); };
         auto de_dc = [&](const Vec3& s) { return -dot(u, s) + tt * dot(a, s); };
         J << de_da(da0) * cs, de_da(da1) * cs, de_dc(B1) * cs, de_dc(B2) * cs, -cs, -h * cs - e * tt * cs3;

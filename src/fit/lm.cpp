@@ -60,7 +60,7 @@ std::vector<double> lmMinimize(const LmProblem<N>& P, std::vector<double> x, con
         x = P.rebase ? P.rebase(xn) : xn;
         f = P.rebase ? P.cost(x) : fn;
         lambda = std::max(additive ? lambda / 10 : lambda * 0.3, 1e-12);
-        if (small || dx.norm() < o.step_tol || f <= o.abs_cost) return x;
+        if (small || dx.norm() < o.step_tol) return x;
         taken = true;
         break;
       }
