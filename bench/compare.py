@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Paired comparison of two bench/quality.sh outputs (beyond the paper).
 
-usage: bench/compare.py BEFORE.txt AFTER.txt [--tol 0.01] [--boot 10000]
+usage: bench/compare.py BEFORE.txt AFTER.txt [--tol 0.01] [--boot 10000] [--split bench/split.txt]
 
 Per folder (the "== name" sections), for the models present in both files:
 the paired deltas (after - before) of seg_miou and type_acc, their mean with
@@ -9,6 +9,14 @@ a bootstrap 95% interval (percentile, fixed seed: the same files give the
 same output), the models whose delta is below -tol (worse by more than tol),
 and the changed models' deltas. Exit status 1 when any model is worse by
 more than tol or a folder's mean delta is negative, else 0.
+
+With --split (the fixed tuning/validation list of the tuning protocol,
+bench/README.md), each folder is reported as FOLDER/tuning and
+FOLDER/validation (folders the list does not name, genuine and transferred,
+are validation only; a density sweep's real@L/A as real), and the exit status
+judges the validation halves alone:
+a change is kept when they show it helps; the tuning rows show it is no lower
+there.
 Debian python3, standard library only.
 """
 import argparse
@@ -39,6 +47,27 @@ def parse(path):
     return folders
 
 
+def read_split(path):
+    """{"folder/model": "tuning" | "validation"} from a split list."""
+    half = {}
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            w = line.split()
+            if len(w) == 2 and not w[0].startswith("#"):
+                half[w[1]] = w[0]
+    return half
+
+
+def split_folders(folders, half):
+    """Each folder's models regrouped as FOLDER/tuning and FOLDER/validation."""
+    out = {}
+    for folder, models in folders.items():
+        for model, row in models.items():
+            h = half.get(f"{folder.split('@')[0]}/{model}", "validation")  # real@L/A: as real
+            out.setdefault(f"{folder}/{h}", {})[model] = row
+    return out
+
+
 def bootstrap(deltas, reps, rng):
     """Percentile 95% interval of the mean of deltas."""
     n = len(deltas)
@@ -53,10 +82,14 @@ def main():
     ap.add_argument("--tol", type=float, default=0.01, help="a model is worse when its delta is below -tol")
     ap.add_argument("--boot", type=int, default=10000, help="bootstrap resamples")
     ap.add_argument("--seed", type=int, default=1, help="bootstrap seed")
+    ap.add_argument("--split", help="tuning/validation list (bench/split.txt): report the halves, judge validation")
     a = ap.parse_args()
     before, after = parse(a.before), parse(a.after)
+    if a.split:
+        half = read_split(a.split)
+        before, after = split_folders(before, half), split_folders(after, half)
     bad = False
-    for folder in before:
+    for folder in sorted(before):
         if folder not in after:
             continue
         models = sorted(set(before[folder]) & set(after[folder]))
@@ -75,7 +108,8 @@ def main():
             for k, x in changed:
                 flag = "  WORSE" if x < -a.tol else ""
                 print(f"    {k:45s} {before[folder][k][m]:.4f} -> {after[folder][k][m]:.4f}  {x:+.4f}{flag}")
-            bad = bad or bool(worse) or mean < 0
+            if not a.split or folder.endswith("/validation"):
+                bad = bad or bool(worse) or mean < 0
     return 1 if bad else 0
 
 

@@ -4,6 +4,8 @@
 # usage: bench/quality.sh [BUILD_DIR] [FOLDER...]   (folders: real synth genuine transferred)
 # "transferred": the genuine exports of stl/ whose STEP is in real/ (same
 # name), labelled here by `cadseg transfer` (refused ones are listed).
+# SEGMENT_ARGS: extra `cadseg segment` options for an experiment (default
+# none: the default parameters are what is scored).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$HERE/build}
@@ -39,7 +41,8 @@ for folder in "${FOLDERS[@]}"; do
     name=$(basename "$gt" .gt.txt)
     mesh="$src/$name.stl"
     t0=$EPOCHREALTIME
-    if ! "$CADSEG" segment "$mesh" -o "$OUT/$name" --quiet 2>"$OUT/$name.err"; then
+    # shellcheck disable=SC2086  # SEGMENT_ARGS is a list of options
+    if ! "$CADSEG" segment "$mesh" -o "$OUT/$name" --quiet ${SEGMENT_ARGS:-} 2>"$OUT/$name.err"; then
       echo "$folder/$name: segment failed: $(cat "$OUT/$name.err")" >&2
       continue
     fi
