@@ -242,6 +242,8 @@ void typingParams(List& l) {
          "typing: coaxial rows merge only when the torus fits to this RMS relative to their size");
   l.real(F(typing, exact_abs_tol), {}, {}, 0, 1, "scaled length",
          "typing: float noise floor of the exact-fit tolerance (scaled frame)");
+  l.real(F(typing, exact_type_tol), {}, {}, 0, 1, "scaled length",
+         "typing: a region takes the simplest type fitting its vertices to this RMS, if any (0 = off)");
   l.count(F(typing, blend_min_region_faces), "--blend-min-region-faces", 0, kCount, "faces",
           "typing: freeform regions with at least this many faces are searched for spheres and tori (0 = off)");
   l.count(F(typing, blend_seed_rings), {}, 1, kRings, "rings", "typing: a blend seed is fitted on this many face rings around it");

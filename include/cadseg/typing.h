@@ -78,6 +78,15 @@ struct TypingParams {
   // Float noise floor of that tolerance (scaled frame: float32 coordinates
   // in the unit box are rounded by about 6e-8).
   double exact_abs_tol = 1e-7;
+  // A CAD tessellation's vertices lie on its surface to float noise: a region
+  // whose vertices some type fits to an RMS (and largest distance /
+  // max_dev_factor) of at most this (scaled frame; 16x float32 rounding, and
+  // above a 6-digit ASCII STL's) takes the simplest such type, before the
+  // within-fit_rel_tol rule (at fine densities a torus strip fits a cylinder
+  // within that, a plane a huge cylinder). A curved type needs minPoints
+  // vertices off the region's rims (two rims lie exactly on a cylinder, a cone
+  // and a sphere at once). 0 disables.
+  double exact_type_tol = 1e-6;
   // Blend growing in freeform regions of at least blend_min_region_faces
   // faces (0 disables): spheres and tori seeded from blend_seed_rings rings
   // around a face, fitted and grown to CAD precision (row_fit_rel_tol), kept

@@ -44,6 +44,38 @@ Sample sampleFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint3
   return s;
 }
 
+size_t deepInteriorVertices(const Mesh& m, const std::vector<uint32_t>& faces) {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  std::vector<uint32_t> verts;
+  edges.reserve(3 * faces.size());
+  verts.reserve(3 * faces.size());
+  for (uint32_t f : faces)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = m.triangles[f][c], b = m.triangles[f][(c + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+      verts.push_back(a);
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<uint32_t> rim;  // vertices of edges used once
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) rim.push_back(edges[i].first), rim.push_back(edges[i].second);
+    i = j;
+  }
+  std::sort(rim.begin(), rim.end());
+  rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
+  auto onRim = [&](uint32_t v) { return std::binary_search(rim.begin(), rim.end(), v); };
+  std::vector<uint32_t> near = rim;  // the rim and its neighbours
+  for (const auto& [a, b] : edges)
+    if (onRim(a) != onRim(b)) near.push_back(onRim(a) ? b : a);
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  return verts.size() - near.size();
+}
+
 double tolerance(const TypingParams& p, double size) { return std::max(p.fit_abs_tol, p.fit_rel_tol * size); }
 
 double exactTolerance(const TypingParams& p, double size) {

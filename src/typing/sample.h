@@ -20,6 +20,12 @@ struct Sample {
 
 Sample sampleFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_t>& faces);
 
+// Vertices of the faces at least two edges from their rim (the edges in one
+// of the faces only): the points that constrain a surface beyond the rims
+// and the row next to each (a band of three coaxial circles lies exactly on
+// a torus, of two on a cylinder, a cone and a sphere).
+size_t deepInteriorVertices(const Mesh& m, const std::vector<uint32_t>& faces);
+
 // The fit tolerance of a region of the given size: max(fit_abs_tol, fit_rel_tol x size).
 double tolerance(const TypingParams& p, double size);
 // The "exact" tolerance (CAD precision up to float noise): torus-row chains,

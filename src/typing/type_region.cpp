@@ -24,33 +24,66 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     r.rms = f.rms;
     return r;
   };
+  // Fits by type, each computed once (plane .. torus).
+  std::optional<FitResult> fits[5];
+  bool fitted[5] = {};
+  auto fitOf = [&](SurfaceType t) -> const std::optional<FitResult>& {
+    const int i = int(t);
+    if (!fitted[i]) fits[i] = s.pts.size() >= minPoints(t) ? fitType(t, s, t == hint.type ? hint.axis : Vec3{}) : std::nullopt;
+    fitted[i] = true;
+    return fits[i];
+  };
+  auto passes = [&](SurfaceType t, double tl) {
+    const auto& f = fitOf(t);
+    if (!f || !accepts(*f, tl, p)) return false;
+    if (t == SurfaceType::Plane && !planeNormalsAgree(fm, faces, f->prim.axis, p.plane_normal_deg)) return false;
+    if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) return false;
+    return t == SurfaceType::Plane || meanNormalDeviation(fm, faces, f->prim) <= p.curved_normal_deg;
+  };
+  // A CAD tessellation's vertices lie on its surface: the simplest type that
+  // fits them exactly wins over a simpler one that only fits within tol (a
+  // torus strip fits a cylinder within tol at fine densities).
+  // The torus fit (numeric Jacobian, 7 parameters) is first tried on a
+  // strided subsample of a large region: its full fit runs only when the
+  // subsample's surface already holds every vertex exactly.
+  const double exact = p.exact_type_tol;
+  auto torusMayBeExact = [&] {
+    constexpr size_t kSub = 1024;
+    if (s.pts.size() <= 2 * kSub) return true;
+    Sample sub;
+    const size_t stride = s.pts.size() / kSub;
+    for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
+    const auto f = fitType(SurfaceType::Torus, sub, Vec3{});
+    return f && accepts(evaluateFit(f->prim, s.pts), exact, p);
+  };
+  // A few rows lie exactly on many surfaces (two coaxial circles on a
+  // cylinder, a cone and a sphere, three on a torus): a curved type is
+  // exact only with vertices deep inside the region to tell.
+  std::optional<size_t> interior;
+  auto determined = [&](SurfaceType t) {
+    if (t == SurfaceType::Plane) return true;
+    if (!interior) interior = deepInteriorVertices(m, faces);
+    return *interior >= minPoints(t);
+  };
+  for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
+                        SurfaceType::Torus})
+    if (exact > 0 && determined(t) && (t != SurfaceType::Torus || torusMayBeExact()) && passes(t, exact))
+      return finish(*fitOf(t));
   // A hint from §4 (a Gauss-map cylinder or cone) is kept when it still fits:
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
-    auto planeFits = [&] {
-      if (s.pts.size() < 3) return false;
-      const auto pl = fitPlane(s.pts);
-      return pl && accepts(*pl, tol, p) && planeNormalsAgree(fm, faces, pl->prim.axis, p.plane_normal_deg);
-    };
     if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg &&
-        meanNormalDeviation(fm, faces, hint) <= p.curved_normal_deg && !planeFits()) {
+        meanNormalDeviation(fm, faces, hint) <= p.curved_normal_deg && !passes(SurfaceType::Plane, tol)) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
-        if (auto f = fitType(hint.type, s, hint.axis); f && accepts(*f, tol, p)) return finish(*f);
+        if (const auto& f = fitOf(hint.type); f && accepts(*f, tol, p)) return finish(*f);
       return finish(e);
     }
   }
   for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
-                        SurfaceType::Torus}) {
-    if (s.pts.size() < minPoints(t)) continue;
-    auto f = fitType(t, s, t == hint.type ? hint.axis : Vec3{});
-    if (!f || !accepts(*f, tol, p)) continue;
-    if (t == SurfaceType::Plane && !planeNormalsAgree(fm, faces, f->prim.axis, p.plane_normal_deg)) continue;
-    if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) continue;
-    if (t != SurfaceType::Plane && meanNormalDeviation(fm, faces, f->prim) > p.curved_normal_deg) continue;
-    return finish(*f);
-  }
+                        SurfaceType::Torus})
+    if (passes(t, tol)) return finish(*fitOf(t));
   r.type = SurfaceType::Freeform;
   r.fit = Primitive{};
   r.rms = 0;

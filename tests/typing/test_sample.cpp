@@ -43,3 +43,21 @@ TEST(TypingSample, TolerancesTakeTheLargerOfFloorAndRelative) {
   EXPECT_EQ(minPoints(SurfaceType::Torus), 10u);
   EXPECT_EQ(minPoints(SurfaceType::Freeform), 0u);
 }
+
+// The side of a cylinder cut into rows: its vertices lie on rows + 1 circles
+// of n; the two rims and the circle next to each are not deep.
+TEST(TypingSample, DeepInteriorVerticesOfACylinderSideAreItsMiddleCircles) {
+  for (int rows : {2, 3, 4, 6}) {
+    const Fixture fx = cylinder(20, 40, 32, rows);
+    std::vector<uint32_t> side;
+    for (uint32_t f = 0; f < fx.mesh.numFaces(); ++f)
+      if (fx.segment_prim[fx.segment[f]].type == SurfaceType::Cylinder) side.push_back(f);
+    EXPECT_EQ(deepInteriorVertices(fx.mesh, side), size_t(32 * std::max(0, rows - 3))) << rows;
+  }
+  // A closed surface has no rim: every vertex is deep.
+  const Mesh b = box().mesh;
+  std::vector<uint32_t> all(b.numFaces());
+  std::iota(all.begin(), all.end(), 0u);
+  EXPECT_EQ(deepInteriorVertices(b, all), 8u);
+  EXPECT_EQ(deepInteriorVertices(b, {}), 0u);
+}

@@ -36,3 +36,23 @@ TEST(TypingTypeRegion, BoxAsOneRegionIsFreeformAndASideIsAPlane) {
   EXPECT_EQ(r.type, SurfaceType::Plane);
   EXPECT_NEAR(r.area, fx.segment_area[0] / (40.0 * 40.0), 1e-12);
 }
+
+// A narrow strip across a finely meshed torus's tube fits a cylinder within
+// fit_rel_tol; its vertices lie on the torus exactly, so it types as the torus
+// (exact_type_tol), and as the cylinder with that rule off.
+TEST(TypingTypeRegion, FineTorusStripTypesAsTheTorusItLiesOnExactly) {
+  const Fixture fx = torus(30, 10, 0.3);
+  const Mesh s = normalized(fx.mesh);
+  const FaceMetrics fm = faceMetrics(s);
+  std::vector<uint32_t> strip;
+  for (uint32_t f = 0; f < fx.mesh.numFaces(); ++f) {
+    const Vec3 c = (fx.mesh.corner(f, 0) + fx.mesh.corner(f, 1) + fx.mesh.corner(f, 2)) / 3.0;
+    if (std::fabs(std::atan2(c.y, c.x)) < 1.0 * M_PI / 180.0) strip.push_back(f);
+  }
+  ASSERT_GT(strip.size(), 200u);
+  const Region exact = typeFaces(s, fm, strip, {});
+  EXPECT_EQ(exact.type, SurfaceType::Torus);
+  TypingParams off;
+  off.exact_type_tol = 0;
+  EXPECT_EQ(typeFaces(s, fm, strip, off).type, SurfaceType::Cylinder);
+}
