@@ -143,6 +143,10 @@ void sparseParams(List& l) {
   l.deg(F(sparse, alpha_angle_deg), "--alpha-angle", "§4.3 α_angle (paper 20)");
   l.v.back().symbol = "α_angle";
   l.real(F(sparse, alpha_area), "--alpha-area", "α_area", 0, 1e6, {}, "§4.3 α_area (paper 5)");
+  l.real(F(sparse, facet_step_factor), "--facet-step-factor", {}, 0, 10, {},
+         "cadseg §4.3: α_angle used is at least this times the mesh's facet step (equal turns along runs of "
+         "patches: an exporter's strips of one arc), at most alpha_angle_max_deg (0 = the paper's α_angle alone)");
+  l.deg(F(sparse, alpha_angle_max_deg), {}, "cadseg §4.3: facet steps and the α_angle they raise stop at this");
   l.count(F(sparse, seed), "--seed", 0, 9007199254740992.0, {},
           "seed of the randomized Hough transform; same seed, same output (at most 2^53, exact in any JSON reader)");
   l.count(F(sparse, local_rings), {}, 0, kRings, "rings",

@@ -96,6 +96,8 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   arena.execute([&] { sparse = segmentSparse(s, adj, metrics, to_dense, sp); });
   out.stats.T_s = seconds(t0);
   out.stats.r_s = sparse.regions.size();
+  out.stats.facet_step_deg = sparse.facet_step_deg;
+  out.stats.alpha_angle_deg = sparse.alpha_angle_used_deg;
 
   // §5: whatever §4 left (dense faces, and sparse faces in no region).
   report("curvature");

@@ -140,5 +140,8 @@ TEST(Pipeline, RowChainWalkLengthIsTheParameter) {
   EXPECT_GE(bestIoU(fx, segment(fx.mesh)).at(torus).iou, 0.9);
   PipelineParams short_walk;
   short_walk.typing.row_max_chain = 1;
+  // Its rows turn by equal steps above α_angle, so with the facet step §4
+  // already joins them; off, so that only the chain walk can.
+  short_walk.sparse.facet_step_factor = 0;
   EXPECT_LT(bestIoU(fx, segment(fx.mesh, short_walk))[torus].iou, 0.5);
 }

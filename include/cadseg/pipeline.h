@@ -39,6 +39,8 @@ struct PipelineStats {
   size_t r_s = 0;     // sparse regions
   size_t r_d = 0;     // dense regions isolated by the sparse regions (connected dense groups)
   size_t n_f = 0;     // dense faces segmented by mean shift
+  double facet_step_deg = 0;  // §4.3: the mesh's facet step above α_angle (0: none; SparseResult)
+  double alpha_angle_deg = 0; // §4.3: the α_angle used
   double T_c = 0, T_s = 0, T_u = 0, T_m = 0, T_typing = 0;  // seconds
   std::vector<TypingPassTime> typing_passes;                 // T_typing per pass, in pass order
 };

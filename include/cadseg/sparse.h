@@ -129,6 +129,17 @@ struct SparseParams {
   // the longest edge of the face (or the patch's box diagonal).
   double fit_abs_tol = 2e-6;
   double fit_rel_tol = 1e-3;
+  // facet_step_factor: α_angle follows the mesh's own facet angle. An
+  //   exporter cuts a small arc into equal strips at its angular deflection,
+  //   which can exceed α_angle (20° strips of a quarter fillet at a coarse
+  //   export). The step is estimated from runs of equal turns (degrees):
+  //   a patch whose two neighbours turn by the same angle (within 2%), the
+  //   same on the next patch along (so four patches at least; a chamfer
+  //   between two planes is one such turn pair only), between α_angle and
+  //   alpha_angle_max_deg; the median of those turns, times this factor,
+  //   is the α_angle used when larger (0: the paper's α_angle alone).
+  double facet_step_factor = 1.25;
+  double alpha_angle_max_deg = 40.0;
   ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
 
@@ -141,6 +152,7 @@ inline SparseParams paperSparseParams() {
   p.refine_plane = false;
   p.type_by_fit = p.verify_curved = p.merge_coplanar = p.grow_regions = false;
   p.release_unclaimed = p.recover_curved = p.dense_patches = false;
+  p.facet_step_factor = 0;
   return p;
 }
 
@@ -155,6 +167,8 @@ struct SparseResult {
   size_t hough_capped = 0;         // of which accepted at the sample cap
   size_t hough_samples = 0;        // samples drawn in all
   size_t recovered = 0;            // curved regions found by recover_curved
+  double facet_step_deg = 0;       // the mesh's facet step above α_angle (0: none found)
+  double alpha_angle_used_deg = 0; // α_angle after facet_step_factor
 };
 
 // scaled: the mesh in the §3 frame; fm: its face table (faceMetrics(scaled),

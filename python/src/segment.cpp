@@ -97,7 +97,8 @@ std::unique_ptr<Result> segmentFile(const std::string& path, const py::object& p
 }
 
 py::dict statsDict(const PipelineStats& st) {
-  py::dict d("f"_a = st.f, "f_d"_a = st.f_d, "r_s"_a = st.r_s, "r_d"_a = st.r_d, "n_f"_a = st.n_f);
+  py::dict d("f"_a = st.f, "f_d"_a = st.f_d, "r_s"_a = st.r_s, "r_d"_a = st.r_d, "n_f"_a = st.n_f,
+               "facet_step_deg"_a = st.facet_step_deg, "alpha_angle_deg"_a = st.alpha_angle_deg);
   py::dict t("T_c"_a = st.T_c, "T_s"_a = st.T_s, "T_u"_a = st.T_u, "T_m"_a = st.T_m, "typing"_a = st.T_typing);
   py::dict passes;
   for (const TypingPassTime& p : st.typing_passes) passes[py::str(p.name)] = p.seconds;

@@ -71,7 +71,13 @@ std::string encodeReport(const Segmentation& seg, const PipelineParams& params, 
   const PipelineStats& st = seg.stats;
   std::map<std::string, size_t> per_type;
   for (const Region& r : seg.regions) per_type[toString(r.type)]++;
-  j["stats"] = {{"f", st.f}, {"f_d", st.f_d}, {"r_s", st.r_s}, {"r_d", st.r_d}, {"n_f", st.n_f},
+  j["stats"] = {{"f", st.f},
+                {"f_d", st.f_d},
+                {"r_s", st.r_s},
+                {"r_d", st.r_d},
+                {"n_f", st.n_f},
+                {"facet_step_deg", st.facet_step_deg},
+                {"alpha_angle_deg", st.alpha_angle_deg},
                 {"regions", seg.regions.size()}, {"regions_by_type", per_type}};
   Json regions = Json::array();
   for (size_t i = 0; i < seg.regions.size(); ++i) {

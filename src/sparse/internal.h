@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cadseg/adjacency.h"
+#include "cadseg/face_metrics.h"
 #include "cadseg/mesh.h"
 #include "cadseg/sparse.h"
 
@@ -27,6 +28,11 @@ struct Patches {
 
 Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<uint8_t>& dense,
                      const std::vector<Vec3>& fnormal, const std::vector<double>& farea, const SparseParams& p);
+
+// facet_step.cpp: the mesh's facet step above α_angle (degrees; 0: none):
+// the median turn of runs of equal turns between patches, none finer at a
+// smaller radius (SparseParams::facet_step_factor). fm: the faces' table.
+double estimateFacetStep(const Patches& P, const FaceMetrics& fm, const SparseParams& prm);
 
 // §4.2 one accepted plane (n, rho) on the Gauss sphere and the Gauss points
 // (patch ids) within on_plane_dist of it, recognised earlier ones included.

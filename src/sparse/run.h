@@ -52,7 +52,7 @@ class SparseRun {
   const Adjacency& adj_;
   const FaceMetrics& fm_;
   const std::vector<uint8_t>& dense_;
-  const SparseParams& prm_;
+  SparseParams prm_;  // the caller's, α_angle raised to the mesh's facet step
   const Patches P_;
   std::vector<uint32_t> vmark_;  // scratch, per vertex
   uint32_t stamp_ = 0;

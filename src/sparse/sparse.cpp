@@ -55,9 +55,9 @@ void checkInputs(const Mesh& mesh, const Adjacency& adj, const std::vector<uint8
       !(prm.on_plane_dist > 0) || !(prm.alpha_angle_deg > 0) || !(prm.alpha_area >= 1))
     throw Error("segmentSparse: a parameter is out of range (alpha_p in (-1,1); tolerances > 0; alpha_area >= 1)");
   if (prm.check_rounds < 1 || !(prm.keep_share > 0 && prm.keep_share <= 1) || !(prm.type_tol_scale > 0) ||
-      prm.fit_max_points < 6)
-    throw Error("segmentSparse: check_rounds >= 1, keep_share in (0, 1], type_tol_scale > 0 and fit_max_points "
-                ">= 6 (defaults 4, 0.5, 0.1, 400)");
+      prm.fit_max_points < 6 || !(prm.facet_step_factor >= 0) || !(prm.alpha_angle_max_deg > 0))
+    throw Error("segmentSparse: check_rounds >= 1, keep_share in (0, 1], type_tol_scale > 0, fit_max_points "
+                ">= 6, facet_step_factor >= 0 and alpha_angle_max_deg > 0 (defaults 4, 0.5, 0.1, 400, 1.25, 40)");
 }
 
 }  // namespace
@@ -70,7 +70,14 @@ SparseRun::SparseRun(const Mesh& mesh, const Adjacency& adj, const FaceMetrics& 
       P_(buildPatches(mesh, adj, dense, fm.normal, fm.area, prm)),
       vmark_(mesh.numVertices(), 0),
       curved_(P_.size(), 0),
-      in_group_(P_.size(), 0) {}
+      in_group_(P_.size(), 0) {
+  if (prm_.facet_step_factor > 0) {
+    res_.facet_step_deg = estimateFacetStep(P_, fm_, prm_);
+    prm_.alpha_angle_deg = std::clamp(res_.facet_step_deg * prm_.facet_step_factor, prm_.alpha_angle_deg,
+                                      std::max(prm_.alpha_angle_deg, prm_.alpha_angle_max_deg));
+  }
+  res_.alpha_angle_used_deg = prm_.alpha_angle_deg;
+}
 
 void SparseRun::regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm) {
   pts.clear();
