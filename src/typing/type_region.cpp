@@ -40,21 +40,20 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) return false;
     return t == SurfaceType::Plane || meanNormalDeviation(fm, faces, f->prim) <= p.curved_normal_deg;
   };
-  // A CAD tessellation's vertices lie on its surface: the simplest type that
-  // fits them exactly wins over a simpler one that only fits within tol (a
-  // torus strip fits a cylinder within tol at fine densities).
-  // The torus fit (numeric Jacobian, 7 parameters) is first tried on a
-  // strided subsample of a large region: its full fit runs only when the
-  // subsample's surface already holds every vertex exactly.
+  // A curved type of a large region is fitted on a strided subsample (1,024
+  // points) and checked on every vertex: where it holds them exactly, it is
+  // the region's fit (the full fit would only move it within float noise);
+  // elsewhere the exact tier costs one pass over the vertices per type.
   const double exact = p.exact_type_tol;
-  auto torusMayBeExact = [&] {
-    constexpr size_t kSub = 1024;
-    if (s.pts.size() <= 2 * kSub) return true;
+  constexpr size_t kSub = 1024;
+  const bool large = s.pts.size() > 2 * kSub;
+  auto subsampleFit = [&](SurfaceType t) -> std::optional<FitResult> {
     Sample sub;
     const size_t stride = s.pts.size() / kSub;
     for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
-    const auto f = fitType(SurfaceType::Torus, sub, Vec3{});
-    return f && accepts(evaluateFit(f->prim, s.pts), exact, p);
+    const auto f = fitType(t, sub, t == hint.type ? hint.axis : Vec3{});
+    if (!f) return std::nullopt;
+    return evaluateFit(f->prim, s.pts);
   };
   // A few rows lie exactly on many surfaces (two coaxial circles on a
   // cylinder, a cone and a sphere, three on a torus): a curved type is
@@ -65,10 +64,21 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     if (!interior) interior = deepInteriorVertices(m, faces);
     return *interior >= minPoints(t);
   };
+  // A CAD tessellation's vertices lie on its surface: the simplest type that
+  // fits them exactly wins over a simpler one that only fits within tol (a
+  // torus strip fits a cylinder within tol at fine densities).
   for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
-                        SurfaceType::Torus})
-    if (exact > 0 && determined(t) && (t != SurfaceType::Torus || torusMayBeExact()) && passes(t, exact))
-      return finish(*fitOf(t));
+                        SurfaceType::Torus}) {
+    if (!(exact > 0) || !determined(t)) continue;
+    if (t == SurfaceType::Plane || !large) {
+      if (passes(t, exact)) return finish(*fitOf(t));
+      continue;
+    }
+    const auto f = subsampleFit(t);
+    if (f && accepts(*f, exact, p) && maxFacetSpan(m, faces, f->prim) <= p.max_facet_span_deg &&
+        meanNormalDeviation(fm, faces, f->prim) <= p.curved_normal_deg)
+      return finish(*f);
+  }
   // A hint from §4 (a Gauss-map cylinder or cone) is kept when it still fits:
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
