@@ -108,6 +108,17 @@ CommandRegistrar reg{
                      "Relative damping of that projection, for tangent joins (0..1)")
            ->capture_default_str()
            ->check(CLI::Range(0.0, 1.0));
+       c->add_flag("--snap", g.brep.snap,
+                   "Snap fitted parameters to design intent: each radius (cylinder, sphere, torus major/minor) and "
+                   "cone half-angle to the roundest value (nearest multiple of the coarsest 5, 2.5 or 1 x 10^k step, "
+                   "at least 1e-3 of the value) within the precision the mesh carries for it, and cylinders whose "
+                   "axes agree within it onto one axis. A region's precision: the fit's residual, the largest "
+                   "distance of its vertices to its fitted surface (plus their float32 rounding); for a "
+                   "half-angle, that over the region's length along the cone. A snap is kept only where the RMS "
+                   "distance of the region's vertices to the snapped surface stays within twice the fit's, and a "
+                   "region whose snapped face fails gets its fitted surface back. Every "
+                   "snap is listed in "
+                   "PREFIX.brep.json (snaps: region, parameter, before, after, tolerance, axis_of)");
        c->add_flag("--check", g.check,
                    "Read PREFIX.step back with OCCT and record its solids, faces, validity, volume and the faces "
                    "that carry a name and a colour in the JSON (step_readback)");

@@ -2,6 +2,9 @@
 // to a solid whose faces lie on the regions' fitted surfaces, written as STEP.
 //
 // Construction (src/brep):
+//   - with BrepParams::snap, the fitted radii and cone half-angles first
+//     snapped to round values within the fit's precision and coaxial
+//     cylinders put on one axis (src/brep/snap.cpp), each snap listed;
 //   - topology from the mesh: region boundary edges chained into chains
 //     between corner vertices (a vertex where three or more regions, or the
 //     mesh's open border, meet, or where more than two boundary edges meet);
@@ -64,6 +67,32 @@ struct BrepParams {
   // Label each input triangle by the B-rep face its centroid lies on
   // (BrepResult::face_of_triangle) — the round-trip check. Default true.
   bool label_triangles = true;
+  // Snap fitted parameters to design intent (`--snap`): each radius
+  // (cylinder, sphere, torus major and minor) and cone half-angle to the
+  // roundest value (the nearest multiple of the coarsest step among 5, 2.5
+  // and 1 times a power of ten) within the precision the mesh carries for
+  // it, and cylinders whose axes agree within that precision onto one common
+  // axis. A region's precision is the fit's residual: the largest distance of
+  // its vertices to its fitted surface (plus their float32 rounding);
+  // for a half-angle, that over the region's extent along the generator.
+  // Only round values count (a step of at least 1e-3 of the value), and a
+  // snap is kept only where the RMS distance of the region's vertices to the
+  // snapped surface stays within twice the fit's; a region whose snapped
+  // face fails to build gets its fitted surface back (the snap is dropped).
+  // Every snap kept is listed in BrepResult::snaps. Default off.
+  bool snap = false;
+};
+
+// One parameter changed by BrepParams::snap.
+struct BrepSnap {
+  int32_t region = -1;
+  // "radius", "major_radius", "minor_radius" (input units), "half_angle_deg"
+  // (degrees) or "axis_offset" (the distance, input units, from the
+  // region's fitted axis to the common axis it was moved onto; after = 0).
+  std::string parameter;
+  double before = 0, after = 0;
+  double tolerance = 0;  // the precision it was snapped within (units of the parameter)
+  int32_t axis_of = -1;  // axis_offset: the first region of the coaxial group
 };
 
 struct BrepFaceReport {
@@ -93,6 +122,8 @@ struct BrepResult {
   std::vector<BrepFaceReport> regions;  // index = region id; unassigned last if any
   std::vector<int32_t> face_of_triangle;  // region id of the B-rep face per triangle (-1: none)
   std::vector<std::string> warnings;
+  bool snap = false;              // BrepParams::snap was on
+  std::vector<BrepSnap> snaps;    // what it changed
   double seconds = 0;
   std::shared_ptr<const BrepShapeData> shape;
 };

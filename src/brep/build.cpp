@@ -21,6 +21,7 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -220,6 +221,34 @@ TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<
   }
 }
 
+// construct() after --snap: a snapped region whose face fails (faceted)
+// gets its fitted surface back and the construction is made again without
+// that snap, so a snap never costs a region its analytic face.
+TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const std::vector<Primitive>& fitted,
+                              std::vector<Primitive>* prim, std::vector<BrepSnap>* snaps, std::vector<uint8_t>* faceted,
+                              Round* round, std::vector<std::string>* warnings,
+                              TopTools_DataMapOfShapeInteger* label_of_face) {
+  const std::vector<uint8_t> faceted0 = *faceted;
+  const size_t warnings0 = warnings->size();
+  for (;;) {
+    const TopoDS_Shape shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
+    std::vector<uint8_t> undo(prim->size(), 0);
+    bool any = false;
+    for (const BrepSnap& s : *snaps)
+      if ((*faceted)[size_t(s.region)] && !faceted0[size_t(s.region)]) {
+        undo[size_t(s.region)] = 1;
+        any = true;
+      }
+    if (!any) return shape;
+    for (size_t l = 0; l < undo.size(); ++l)
+      if (undo[l]) (*prim)[l] = fitted[l];
+    snaps->erase(std::remove_if(snaps->begin(), snaps->end(), [&](const BrepSnap& s) { return undo[size_t(s.region)]; }),
+                 snaps->end());
+    *faceted = faceted0;
+    warnings->resize(warnings0);
+  }
+}
+
 }  // namespace brep
 
 namespace {
@@ -265,6 +294,9 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
     prim[r] = seg.regions[r].fit;
     faceted[r] = seg.regions[r].type == SurfaceType::Freeform || prim[r].type == SurfaceType::Freeform;
   }
+  const std::vector<Primitive> fitted = prim;
+  res.snap = params.snap;
+  if (params.snap) res.snaps = brep::snapPrimitives(mesh, faces_of, faceted, &prim);
   res.curve_tolerance = params.curve_tolerance > 0 ? params.curve_tolerance : 1e-4 * bounds(mesh).diagonal();
   const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance};
   brep::Round round;
@@ -272,7 +304,10 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
   auto data = std::make_shared<BrepShapeData>();
-  const TopoDS_Shape shape = brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
+  const TopoDS_Shape shape =
+      params.snap ? brep::constructSnapped(ctx, seg, fitted, &prim, &res.snaps, &faceted, &round, &res.warnings,
+                                           &data->label_of_face)
+                  : brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
   if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
   res.valid = BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;

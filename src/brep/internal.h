@@ -160,6 +160,17 @@ class Construction {
 void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<TopoDS_Face>& region_face,
                     const std::vector<Primitive>& prim, double tol, std::vector<int32_t>* out);
 
+// --snap (src/brep/snap.cpp): the analytic labels' parameters snapped to
+// design intent within the precision the mesh carries for them (see there),
+// prim updated in place; returns the snaps made, in label order after the
+// coaxial ones.
+std::vector<BrepSnap> snapPrimitives(const Mesh& mesh, const std::vector<std::vector<uint32_t>>& faces_of,
+                                     const std::vector<uint8_t>& faceted, std::vector<Primitive>* prim);
+// The roundest value within tol of v > 0: the nearest multiple of the
+// coarsest step among 5, 2.5 and 1 times a power of ten that is within tol;
+// v itself when tol <= 0 or when only a step finer than 1e-3 v would be.
+double roundestValue(double v, double tol);
+
 // Clears OCCT's default message printers once (the library stays silent).
 void quietOcct();
 // Held by every STEP write and read here: OCCT's STEP session settings

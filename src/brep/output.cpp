@@ -155,6 +155,16 @@ std::string encodeBrepJson(const BrepResult& r) {
                        {"params", primitiveJson(f.surface.type, f.surface)},
                        {"max_deviation", f.max_deviation}});
   j["regions"] = std::move(regions);
+  if (r.snap) {
+    nlohmann::ordered_json snaps = nlohmann::ordered_json::array();
+    for (const BrepSnap& s : r.snaps) {
+      nlohmann::ordered_json e{{"region", s.region}, {"parameter", s.parameter}, {"before", s.before},
+                               {"after", s.after}, {"tolerance", s.tolerance}};
+      if (s.axis_of >= 0) e["axis_of"] = s.axis_of;
+      snaps.push_back(std::move(e));
+    }
+    j["snaps"] = std::move(snaps);
+  }
   j["warnings"] = r.warnings;
   return j.dump(2) + "\n";
 }
