@@ -2,6 +2,9 @@
 #pragma once
 #include <Geom_Surface.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_MapOfShape.hxx>
+#include <TopoDS_Shell.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
@@ -159,6 +162,26 @@ class Construction {
 // label: its own triangle); -1 when none.
 void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<TopoDS_Face>& region_face,
                     const std::vector<Primitive>& prim, double tol, std::vector<int32_t>* out);
+
+// Sewing where it is needed (src/brep/sew.cpp). Edges -> faces of a shape.
+using EdgeFaces = TopTools_IndexedDataMapOfShapeListOfShape;
+EdgeFaces edgeFaces(const TopoDS_Shape& s);
+// The faces with a free edge (an edge used by one face only; seams are used
+// twice by their face), each once.
+std::vector<TopoDS_Face> facesWithFreeEdges(const EdgeFaces& m);
+// The shapes grouped into shells of faces connected through shared edges
+// (union-find over the edges), in the order of their first face.
+std::vector<TopoDS_Shell> connectedShells(const std::vector<TopoDS_Shape>& shapes);
+// Sews only the faces with a free edge, given their neighbours as the sewing's context so
+// that only truly free edges are sewn: the cost follows those faces, not all
+// faces (BRepTools_Quilt, which the sewing ends with, is quadratic in the
+// faces it is given, and faceted regions give one face per triangle). Every
+// other face keeps its edges, shared by construction, with the sewing's
+// replacements (merged vertices and edges) applied. m: edges -> faces of all
+// faces. *images: per face, its face after the sewing; *still: the images
+// still with a free edge. Returns the shell, or a compound of the shells.
+TopoDS_Shape sewFree(const std::vector<TopoDS_Face>& faces, const EdgeFaces& m, double sew_tol,
+                     std::vector<TopoDS_Shape>* images, TopTools_MapOfShape* still);
 
 // --snap (src/brep/snap.cpp): the analytic labels' parameters snapped to
 // design intent within the precision the mesh carries for them (see there),
