@@ -26,9 +26,13 @@
 //     torus: major radius < 0) and regions whose face fails to build or check are kept as their
 //     triangles (one planar face per triangle: "faceted"), named in the
 //     warnings; no B-spline surfaces yet;
-//   - edges are shared between faces by construction (no sewing); the faces
-//     form a shell, a solid (BRepBuilderAPI_MakeSolid + ShapeFix_Solid) when
-//     the mesh is closed; BRepCheck_Analyzer decides "valid";
+//   - edges are shared between faces by construction; only the faces left
+//     with a free edge (a seam ShapeFix_Face split, the mesh's border) are
+//     sewn, with their neighbours as context, and the sewing's replacements
+//     applied to the rest (src/brep/sew.cpp); the faces form shells (their
+//     edge-connected components), a solid per closed shell
+//     (BRepBuilderAPI_MakeSolid + ShapeFix_Solid) when the mesh is closed;
+//     BRepCheck_Analyzer decides "valid";
 //   - a fallback round (regions faceted because their face failed, or
 //     because their edges stay free after sewing) rebuilds only what it
 //     touches: the newly faceted regions' boundary vertices (projected again
