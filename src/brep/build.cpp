@@ -122,15 +122,18 @@ TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<
 
 // construct() after --snap: a snapped region whose face fails (faceted)
 // gets its fitted surface back and the construction is made again without
-// that snap, so a snap never costs a region its analytic face.
+// that snap, so a snap never costs a region its analytic face. Last, when
+// the snapped B-rep is not valid (BRepCheck_Analyzer, *valid) and the one on
+// the fitted surfaces is, that one is kept and the snaps dropped (warned).
 TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const std::vector<Primitive>& fitted,
                               std::vector<Primitive>* prim, std::vector<BrepSnap>* snaps, std::vector<uint8_t>* faceted,
                               Round* round, std::vector<std::string>* warnings,
-                              TopTools_DataMapOfShapeInteger* label_of_face) {
+                              TopTools_DataMapOfShapeInteger* label_of_face, bool* valid) {
   const std::vector<uint8_t> faceted0 = *faceted;
-  const size_t warnings0 = warnings->size();
+  const std::vector<std::string> warnings0 = *warnings;
+  TopoDS_Shape shape;
   for (;;) {
-    const TopoDS_Shape shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
+    shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
     std::vector<uint8_t> undo(prim->size(), 0);
     bool any = false;
     for (const BrepSnap& s : *snaps)
@@ -138,14 +141,36 @@ TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const
         undo[size_t(s.region)] = 1;
         any = true;
       }
-    if (!any) return shape;
+    if (!any) break;
     for (size_t l = 0; l < undo.size(); ++l)
       if (undo[l]) (*prim)[l] = fitted[l];
     snaps->erase(std::remove_if(snaps->begin(), snaps->end(), [&](const BrepSnap& s) { return undo[size_t(s.region)]; }),
                  snaps->end());
     *faceted = faceted0;
-    warnings->resize(warnings0);
+    *warnings = warnings0;
   }
+  *valid = BRepCheck_Analyzer(shape).IsValid();
+  if (*valid || snaps->empty()) return shape;
+  const std::vector<Primitive> snapped = *prim;
+  *prim = fitted;  // ctx.prim is *prim
+  std::vector<uint8_t> faceted1 = faceted0;
+  Round round1;
+  std::vector<std::string> warnings1 = warnings0;
+  TopTools_DataMapOfShapeInteger label1;
+  const TopoDS_Shape plain = construct(ctx, seg, &faceted1, &round1, &warnings1, &label1);
+  if (!BRepCheck_Analyzer(plain).IsValid()) {
+    *prim = snapped;
+    return shape;
+  }
+  *faceted = faceted1;
+  *round = round1;
+  *warnings = warnings1;
+  warnings->push_back("--snap: the B-rep on the snapped surfaces is not valid and the one on the fitted surfaces is: " +
+                      std::to_string(snaps->size()) + " snap(s) dropped");
+  *label_of_face = label1;
+  snaps->clear();
+  *valid = true;
+  return plain;
 }
 
 }  // namespace brep
@@ -203,12 +228,13 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
   auto data = std::make_shared<BrepShapeData>();
+  bool snapped_valid = false;
   const TopoDS_Shape shape =
       params.snap ? brep::constructSnapped(ctx, seg, fitted, &prim, &res.snaps, &faceted, &round, &res.warnings,
-                                           &data->label_of_face)
+                                           &data->label_of_face, &snapped_valid)
                   : brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
   if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
-  res.valid = BRepCheck_Analyzer(shape).IsValid();
+  res.valid = params.snap ? snapped_valid : BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
   for (TopExp_Explorer ex(shape, TopAbs_SHELL); ex.More(); ex.Next()) res.shells++;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) res.faces++;

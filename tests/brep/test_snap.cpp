@@ -18,6 +18,7 @@
 #include "cadseg/pipeline.h"
 #include "cadseg/step.h"
 #include "cadseg/synth.h"
+#include "cadseg/io.h"
 #include "cadseg/weld.h"
 #include "test_util.h"
 
@@ -166,4 +167,23 @@ TEST(BrepSnap, CoaxialCylindersShareOneAxis) {
   const BrepResult off = buildBrep(fx.mesh, seg);
   const Vec3 e = off.regions[cyl[1]].surface.point - off.regions[cyl[0]].surface.point;
   EXPECT_GT(norm(e - a.axis * dot(e, a.axis)), 1e-4);
+}
+
+TEST(BrepSnap, ASnappedBrepIsNeverLessValidThanTheFittedOne) {
+  // synth/s39: the snapped surfaces (31 snaps) give a B-rep that
+  // BRepCheck_Analyzer rejects; the fitted ones a valid solid. The snaps go,
+  // with a warning, and the result is the valid one.
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const Mesh mesh = weld(readMesh(test::dataDir() + "/synth/s39.stl").mesh).mesh;
+  const Segmentation seg = segment(mesh);
+  const BrepResult off = buildBrep(mesh, seg);
+  ASSERT_TRUE(off.valid);
+  const BrepResult on = buildBrep(mesh, seg, snapOn());
+  EXPECT_TRUE(on.valid);
+  EXPECT_EQ(on.solids, off.solids);
+  EXPECT_EQ(on.faceted_regions, off.faceted_regions);
+  bool warned = false;
+  for (const std::string& w : on.warnings) warned |= w.find("snap(s) dropped") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(on.snaps.empty());
 }
