@@ -116,7 +116,8 @@ CommandRegistrar reg{
                    "distance of its vertices to its fitted surface (plus their float32 rounding); for a "
                    "half-angle, that over the region's length along the cone. A snap is kept only where the RMS "
                    "distance of the region's vertices to the snapped surface stays within twice the fit's, and a "
-                   "region whose snapped face fails gets its fitted surface back. Every "
+                   "region whose snapped face fails gets its fitted surface back; if the snapped B-rep is not valid "
+                   "and the fitted one is, the fitted one is written and the snaps dropped (a warning). Every "
                    "snap is listed in "
                    "PREFIX.brep.json (snaps: region, parameter, before, after, tolerance, axis_of)");
        c->add_flag("--check", g.check,

@@ -82,8 +82,10 @@ struct BrepParams {
   // Only round values count (a step of at least 1e-3 of the value), and a
   // snap is kept only where the RMS distance of the region's vertices to the
   // snapped surface stays within twice the fit's; a region whose snapped
-  // face fails to build gets its fitted surface back (the snap is dropped).
-  // Every snap kept is listed in BrepResult::snaps. Default off.
+  // face fails to build gets its fitted surface back (the snap is dropped),
+  // and when the snapped B-rep is not valid but the fitted one is, the
+  // fitted one is kept and every snap dropped (warned). Every snap kept is
+  // listed in BrepResult::snaps. Default off.
   bool snap = false;
 };
 
