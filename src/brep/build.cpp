@@ -1,7 +1,6 @@
 // B-rep export, beyond the paper: the construction of include/cadseg/brep.h
 // (projection, edges, faces with faceted fallback, shell or solid, check).
 #include <BRepBuilderAPI_MakeSolid.hxx>
-#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRep_Builder.hxx>
@@ -12,6 +11,7 @@
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopTools_MapOfShape.hxx>
@@ -19,6 +19,7 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -29,21 +30,6 @@
 namespace cadseg {
 namespace brep {
 namespace {
-
-// Faces with a free edge (an edge used by one face only; seams are used
-// twice by their face).
-std::vector<TopoDS_Face> facesWithFreeEdges(const TopoDS_Shape& s) {
-  TopTools_IndexedDataMapOfShapeListOfShape m;
-  TopExp::MapShapesAndAncestors(s, TopAbs_EDGE, TopAbs_FACE, m);
-  std::vector<TopoDS_Face> out;
-  for (int i = 1; i <= m.Extent(); ++i) {
-    const TopoDS_Edge& e = TopoDS::Edge(m.FindKey(i));
-    if (m(i).Extent() >= 2 || BRep_Tool::Degenerated(e)) continue;
-    const TopoDS_Face& f = TopoDS::Face(m(i).First());
-    if (!BRep_Tool::IsClosed(e, f)) out.push_back(f);
-  }
-  return out;
-}
 
 // Shell(s) from the faces; a solid per closed shell when the mesh is closed.
 // Edges are shared by construction; where ShapeFix_Face replaced one (a seam
@@ -59,18 +45,12 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, bool make_solid, do
   *open_shells = 0;
   suspects->clear();
   images->assign(faces.begin(), faces.end());
-  if (!facesWithFreeEdges(shell).empty()) {
-    BRepBuilderAPI_Sewing sew(sew_tol);
-    for (const TopoDS_Face& f : faces) sew.Add(f);
-    sew.Perform();
-    joined = sew.SewedShape();
-    // The input faces whose sewn image still has a free edge.
+  const EdgeFaces m = edgeFaces(shell);
+  if (!facesWithFreeEdges(m).empty()) {
     TopTools_MapOfShape still;
-    for (const TopoDS_Face& g : facesWithFreeEdges(joined)) still.Add(g);
-    for (size_t i = 0; i < faces.size(); ++i) {
-      if (sew.IsModified(faces[i])) (*images)[i] = sew.Modified(faces[i]);
+    joined = sewFree(faces, m, sew_tol, images, &still);
+    for (size_t i = 0; i < faces.size(); ++i)
       if (still.Contains((*images)[i])) suspects->push_back(faces[i]);
-    }
   }
   TopoDS_Shape shells = joined;
   if (joined.ShapeType() == TopAbs_SHELL) {
@@ -140,6 +120,59 @@ TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<
   }
 }
 
+// construct() after --snap: a snapped region whose face fails (faceted)
+// gets its fitted surface back and the construction is made again without
+// that snap, so a snap never costs a region its analytic face. Last, when
+// the snapped B-rep is not valid (BRepCheck_Analyzer, *valid) and the one on
+// the fitted surfaces is, that one is kept and the snaps dropped (warned).
+TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const std::vector<Primitive>& fitted,
+                              std::vector<Primitive>* prim, std::vector<BrepSnap>* snaps, std::vector<uint8_t>* faceted,
+                              Round* round, std::vector<std::string>* warnings,
+                              TopTools_DataMapOfShapeInteger* label_of_face, bool* valid) {
+  const std::vector<uint8_t> faceted0 = *faceted;
+  const std::vector<std::string> warnings0 = *warnings;
+  TopoDS_Shape shape;
+  for (;;) {
+    shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
+    std::vector<uint8_t> undo(prim->size(), 0);
+    bool any = false;
+    for (const BrepSnap& s : *snaps)
+      if ((*faceted)[size_t(s.region)] && !faceted0[size_t(s.region)]) {
+        undo[size_t(s.region)] = 1;
+        any = true;
+      }
+    if (!any) break;
+    for (size_t l = 0; l < undo.size(); ++l)
+      if (undo[l]) (*prim)[l] = fitted[l];
+    snaps->erase(std::remove_if(snaps->begin(), snaps->end(), [&](const BrepSnap& s) { return undo[size_t(s.region)]; }),
+                 snaps->end());
+    *faceted = faceted0;
+    *warnings = warnings0;
+  }
+  *valid = BRepCheck_Analyzer(shape).IsValid();
+  if (*valid || snaps->empty()) return shape;
+  const std::vector<Primitive> snapped = *prim;
+  *prim = fitted;  // ctx.prim is *prim
+  std::vector<uint8_t> faceted1 = faceted0;
+  Round round1;
+  std::vector<std::string> warnings1 = warnings0;
+  TopTools_DataMapOfShapeInteger label1;
+  const TopoDS_Shape plain = construct(ctx, seg, &faceted1, &round1, &warnings1, &label1);
+  if (!BRepCheck_Analyzer(plain).IsValid()) {
+    *prim = snapped;
+    return shape;
+  }
+  *faceted = faceted1;
+  *round = round1;
+  *warnings = warnings1;
+  warnings->push_back("--snap: the B-rep on the snapped surfaces is not valid and the one on the fitted surfaces is: " +
+                      std::to_string(snaps->size()) + " snap(s) dropped");
+  *label_of_face = label1;
+  snaps->clear();
+  *valid = true;
+  return plain;
+}
+
 }  // namespace brep
 
 namespace {
@@ -185,6 +218,9 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
     prim[r] = seg.regions[r].fit;
     faceted[r] = seg.regions[r].type == SurfaceType::Freeform || prim[r].type == SurfaceType::Freeform;
   }
+  const std::vector<Primitive> fitted = prim;
+  res.snap = params.snap;
+  if (params.snap) res.snaps = brep::snapPrimitives(mesh, faces_of, faceted, &prim);
   res.curve_tolerance = params.curve_tolerance > 0 ? params.curve_tolerance : 1e-4 * bounds(mesh).diagonal();
   const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance};
   brep::Round round;
@@ -192,9 +228,13 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
   auto data = std::make_shared<BrepShapeData>();
-  const TopoDS_Shape shape = brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
+  bool snapped_valid = false;
+  const TopoDS_Shape shape =
+      params.snap ? brep::constructSnapped(ctx, seg, fitted, &prim, &res.snaps, &faceted, &round, &res.warnings,
+                                           &data->label_of_face, &snapped_valid)
+                  : brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
   if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
-  res.valid = BRepCheck_Analyzer(shape).IsValid();
+  res.valid = params.snap ? snapped_valid : BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
   for (TopExp_Explorer ex(shape, TopAbs_SHELL); ex.More(); ex.Next()) res.shells++;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) res.faces++;
