@@ -134,10 +134,16 @@ struct SparseParams {
   //   which can exceed α_angle (20° strips of a quarter fillet at a coarse
   //   export). The step is estimated from runs of equal turns (degrees):
   //   a patch whose two neighbours turn by the same angle (within 2%), the
-  //   same on the next patch along (so four patches at least; a chamfer
-  //   between two planes is one such turn pair only), between α_angle and
-  //   alpha_angle_max_deg; the median of those turns, times this factor,
-  //   is the α_angle used when larger (0: the paper's α_angle alone).
+  //   same on the next patch along, all four normals on one Gauss circle
+  //   (a chamfer between two planes is one turn pair only; a chamfered
+  //   box corner turns equally on no common circle), between α_angle and
+  //   alpha_angle_max_deg, and no run of a step below 0.8 times it at a
+  //   radius at most 1.05 times its own (an exporter's step does not grow
+  //   with the radius, and equal cuts of n >= 4 steps stay above 0.8 of its
+  //   deflection: a designed polygon beside a finely cut small hole is no
+  //   step); the median of those turns, times this factor, is the α_angle
+  //   used when larger (0: the paper's α_angle alone). PipelineStats
+  //   reports both (facet_step_deg, alpha_angle_deg).
   double facet_step_factor = 1.25;
   double alpha_angle_max_deg = 40.0;
   ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)

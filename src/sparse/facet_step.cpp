@@ -77,9 +77,10 @@ double estimateFacetStep(const Patches& P, const FaceMetrics& fm, const SparsePa
         }
     }
   // An exporter's step never grows with the radius (the angular deflection
-  // binds on small arcs, the chordal one on large ones): a turn above α_angle
-  // with a run of a clearly finer step at no larger radius is a designed
-  // polygon's edge, not a step.
+  // binds on small arcs, the chordal one on large ones), and an arc cut into
+  // n >= 4 equal steps of at most A has steps above 0.8 A: a turn above
+  // α_angle with a run of a step below 0.8 times it at no larger radius is a
+  // designed polygon's edge, not a step.
   std::vector<Run> small = runs;
   std::sort(small.begin(), small.end(), [](const Run& x, const Run& y) { return x.radius < y.radius; });
   std::vector<double> finest(small.size());  // finest[i]: the least turn of runs 0..i
@@ -90,7 +91,7 @@ double estimateFacetStep(const Patches& P, const FaceMetrics& fm, const SparsePa
     const auto it = std::upper_bound(small.begin(), small.end(), r.radius * 1.05,
                                      [](double v, const Run& x) { return v < x.radius; });
     const size_t n = size_t(it - small.begin());
-    if (n > 0 && finest[n - 1] < r.turn / 1.15) continue;
+    if (n > 0 && finest[n - 1] < 0.8 * r.turn) continue;
     turns.push_back(r.turn);
   }
   if (turns.empty()) return 0;

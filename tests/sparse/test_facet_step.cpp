@@ -55,6 +55,10 @@ TEST(FacetStep, APolygonIsNoStepWhenASmallerArcIsCutFiner) {
   EXPECT_EQ(stepOf(fine), 0.0);
   const Mesh coarse = beside(prism(16, 20, 30).mesh, cylinder(2, 10, 16).mesh, {60, 0, 0});
   EXPECT_NEAR(stepOf(coarse), 22.5, 1e-6);
+  // An exporter cuts each arc into equal steps of at most its deflection:
+  // 18.9° (19 steps) on a small arc beside 22.5° is the same exporter.
+  const Mesh equal_cut = beside(cylinder(20, 30, 16).mesh, cylinder(2, 10, 19).mesh, {60, 0, 0});
+  EXPECT_NEAR(stepOf(equal_cut), 22.5, 1e-6);
 }
 
 // A plate whose holes are cut into sixteen 22.5° strips (a coarse export):
