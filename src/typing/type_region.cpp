@@ -33,13 +33,15 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     fitted[i] = true;
     return fits[i];
   };
-  auto passes = [&](SurfaceType t, double tl) {
-    const auto& f = fitOf(t);
+  // Fit f of type t types the region at tolerance tl: its vertices, facet
+  // normals and facet spans agree.
+  auto holds = [&](SurfaceType t, const std::optional<FitResult>& f, double tl) {
     if (!f || !accepts(*f, tl, p)) return false;
     if (t == SurfaceType::Plane && !planeNormalsAgree(fm, faces, f->prim.axis, p.plane_normal_deg)) return false;
     if (maxFacetSpan(m, faces, f->prim) > p.max_facet_span_deg) return false;
     return t == SurfaceType::Plane || meanNormalDeviation(fm, faces, f->prim) <= p.curved_normal_deg;
   };
+  auto passes = [&](SurfaceType t, double tl) { return holds(t, fitOf(t), tl); };
   // A curved type of a large region is fitted on a strided subsample (1,024
   // points) and checked on every vertex: where it holds them exactly, it is
   // the region's fit (the full fit would only move it within float noise);
@@ -67,18 +69,13 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // A CAD tessellation's vertices lie on its surface: the simplest type that
   // fits them exactly wins over a simpler one that only fits within tol (a
   // torus strip fits a cylinder within tol at fine densities).
-  for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
-                        SurfaceType::Torus}) {
-    if (!(exact > 0) || !determined(t)) continue;
-    if (t == SurfaceType::Plane || !large) {
-      if (passes(t, exact)) return finish(*fitOf(t));
-      continue;
+  if (exact > 0)
+    for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
+                          SurfaceType::Torus}) {
+      if (!determined(t)) continue;
+      const std::optional<FitResult> f = t == SurfaceType::Plane || !large ? fitOf(t) : subsampleFit(t);
+      if (holds(t, f, exact)) return finish(*f);
     }
-    const auto f = subsampleFit(t);
-    if (f && accepts(*f, exact, p) && maxFacetSpan(m, faces, f->prim) <= p.max_facet_span_deg &&
-        meanNormalDeviation(fm, faces, f->prim) <= p.curved_normal_deg)
-      return finish(*f);
-  }
   // A hint from §4 (a Gauss-map cylinder or cone) is kept when it still fits:
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
