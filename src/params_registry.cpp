@@ -122,6 +122,9 @@ void splitParams(List& l) {
           "§3, robust rule: a face connected to at least this many faces (itself included) within "
           "doubly_curved_plane_deg of its normal is a plane facet and skips the doubly-curved test (0 = off)");
   l.deg(F(split, doubly_curved_plane_deg), {}, "§3, robust rule: the plane-facet exemption's normal tolerance");
+  l.boolean(TOP(canonical_order), {},
+            "every stage runs on the faces sorted by geometry and the result is mapped back: the same partition "
+            "whatever the input's face, corner and vertex order");
   l.boolean(TOP(doubly_curved_to_dense), {},
             "§3 -> §5: faces the doubly-curved test made dense go to §5 (default: to §4, as their m says)");
 }

@@ -1,5 +1,6 @@
 // The whole method: paper §3 (split) -> §4 (sparse) -> §5 (dense) -> typing
-// and clean-up. This file alone knows the stage order.
+// and clean-up, on the mesh in canonical order (cadseg/canonical.h), mapped
+// back to the input's order. This file alone knows the stage order.
 #include "cadseg/pipeline.h"
 
 #include <algorithm>
@@ -41,6 +42,66 @@ Primitive toInput(const Primitive& p, const Normalization& nz) {
   return q;
 }
 
+// The mesh in the scaled frame, in canonical order (cadseg/canonical.h)
+// when asked, else in the input's.
+CanonicalMesh scaledMesh(const Mesh& mesh, bool canonical, Normalization& nz) {
+  if (canonical) return canonicalOrder(normalized(mesh, &nz));
+  CanonicalMesh cm;
+  cm.mesh = normalized(mesh, &nz);
+  cm.input_face.resize(mesh.numFaces());
+  for (size_t f = 0; f < cm.input_face.size(); ++f) cm.input_face[f] = uint32_t(f);
+  return cm;
+}
+
+// The result back to the input's face order, regions numbered by first
+// input face (in: per canonical face, its input face); fits, RMS and areas
+// to input units; region adjacency. rof: per canonical face, consumed.
+void toInputOrder(const Mesh& mesh, const std::vector<uint32_t>& in, const Adjacency& adj, const Normalization& nz,
+                  std::vector<int32_t>& rof, std::vector<Region>& regions, Segmentation& out) {
+  const size_t nf = mesh.numFaces();
+  for (Region& r : regions) {
+    for (uint32_t& f : r.faces) f = in[f];
+    std::sort(r.faces.begin(), r.faces.end());
+  }
+  std::vector<uint32_t> by_first(regions.size());
+  for (uint32_t i = 0; i < by_first.size(); ++i) by_first[i] = i;
+  std::sort(by_first.begin(), by_first.end(),
+            [&](uint32_t a, uint32_t b) {
+              const auto first = [&](uint32_t r) { return regions[r].faces.empty() ? UINT32_MAX : regions[r].faces[0]; };
+              return first(a) != first(b) ? first(a) < first(b) : a < b;
+            });
+  std::vector<int32_t> new_id(regions.size());
+  out.regions.resize(regions.size());
+  for (uint32_t i = 0; i < by_first.size(); ++i) {
+    new_id[by_first[i]] = int32_t(i);
+    out.regions[i] = std::move(regions[by_first[i]]);
+    out.regions[i].id = i;
+  }
+  const double k = 1.0 / nz.scale;
+  for (Region& r : out.regions) {
+    r.fit = toInput(r.fit, nz);
+    r.rms *= k;
+    r.area = 0;
+    for (uint32_t f : r.faces) r.area += faceArea(mesh, f);
+  }
+  out.region_of_face.assign(nf, -1);
+  for (size_t c = 0; c < nf; ++c)
+    if (rof[c] >= 0) out.region_of_face[in[c]] = rof[c] = new_id[rof[c]];
+  out.neighbours.assign(out.regions.size(), {});
+  for (uint32_t e = 0; e < adj.numEdges(); ++e) {
+    const uint32_t b = adj.edge_offsets[e], n = adj.valence(e);
+    for (uint32_t i = 0; i < n; ++i)
+      for (uint32_t j = 0; j < n; ++j) {
+        const int32_t a = rof[adj.edge_he[b + i] / 3], c = rof[adj.edge_he[b + j] / 3];
+        if (a >= 0 && c >= 0 && a != c) out.neighbours[a].push_back(uint32_t(c));
+      }
+  }
+  for (auto& nb : out.neighbours) {
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+  }
+}
+
 }  // namespace
 
 Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progress& progress) {
@@ -67,7 +128,10 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   }
 
   Normalization nz;
-  const Mesh s = normalized(mesh, &nz);
+  // The stages see the canonical order (faces by geometry); the result is
+  // mapped back to the input's order below.
+  const CanonicalMesh cm = scaledMesh(mesh, params.canonical_order, nz);
+  const Mesh& s = cm.mesh;
   const FaceMetrics metrics = faceMetrics(s);  // per-face geometry of the scaled mesh, for every stage
   const Adjacency adj = buildAdjacency(s);
 
@@ -76,7 +140,8 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   auto t0 = std::chrono::steady_clock::now();
   const SplitResult split = splitSparseDense(s, adj, metrics, params.split);
   out.stats.T_c = seconds(t0);
-  out.dense = split.dense;
+  out.dense.assign(nf, 0);
+  for (size_t c = 0; c < nf; ++c) out.dense[cm.input_face[c]] = split.dense[c];
   // The dense region §4 leaves to §5: the dense side, less the
   // large-triangle blends of the doubly-curved test unless asked
   // (PipelineParams::doubly_curved_to_dense). f_d counts it (Table 1).
@@ -133,33 +198,11 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   TypingParams tp = params.typing;
   tp.monitor = pm;
   arena.execute([&] {
-    typeAndMergeRegions(s, adj, metrics, rof, regions, tp, resegment, &out.stats.typing_passes);
+    typeAndMergeRegions(s, adj, metrics, rof, regions, tp, resegment, &out.stats.typing_passes, &cm.input_face);
   });
   out.stats.T_typing = seconds(t0);
 
-  // Back to input units: fits, RMS, areas; region adjacency.
-  const double k = 1.0 / nz.scale;
-  for (Region& r : regions) {
-    r.fit = toInput(r.fit, nz);
-    r.rms *= k;
-    r.area = 0;
-    for (uint32_t f : r.faces) r.area += faceArea(mesh, f);
-  }
-  out.neighbours.assign(regions.size(), {});
-  for (uint32_t e = 0; e < adj.numEdges(); ++e) {
-    const uint32_t b = adj.edge_offsets[e], n = adj.valence(e);
-    for (uint32_t i = 0; i < n; ++i)
-      for (uint32_t j = 0; j < n; ++j) {
-        const int32_t a = rof[adj.edge_he[b + i] / 3], c = rof[adj.edge_he[b + j] / 3];
-        if (a >= 0 && c >= 0 && a != c) out.neighbours[a].push_back(uint32_t(c));
-      }
-  }
-  for (auto& nb : out.neighbours) {
-    std::sort(nb.begin(), nb.end());
-    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-  }
-  out.region_of_face = std::move(rof);
-  out.regions = std::move(regions);
+  toInputOrder(mesh, cm.input_face, adj, nz, rof, regions, out);
   report("done");
   return out;
 }

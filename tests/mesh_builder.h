@@ -7,12 +7,42 @@
 #include <cstdint>
 #include <map>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "cadseg/mesh.h"
 #include "cadseg/segmentation.h"
 
 namespace cadseg::test {
+
+// The same triangles in another order: faces shuffled, each face's corners
+// rotated and the vertices renumbered, all by seed. input_face[g] = the
+// face of mesh that face g of the result is.
+inline Mesh reordered(const Mesh& mesh, uint64_t seed, std::vector<uint32_t>* input_face) {
+  uint64_t x = seed * 0x9e3779b97f4a7c15ULL + 1;
+  auto next = [&] {  // splitmix64
+    uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  const size_t nf = mesh.numFaces(), nv = mesh.numVertices();
+  std::vector<uint32_t> order(nf), vid(nv);
+  for (size_t i = 0; i < nf; ++i) order[i] = uint32_t(i);
+  for (size_t i = 0; i < nv; ++i) vid[i] = uint32_t(i);
+  for (size_t i = nf; i > 1; --i) std::swap(order[i - 1], order[next() % i]);
+  for (size_t i = nv; i > 1; --i) std::swap(vid[i - 1], vid[next() % i]);
+  Mesh out;
+  out.positions.resize(nv);
+  for (size_t v = 0; v < nv; ++v) out.positions[vid[v]] = mesh.positions[v];
+  for (uint32_t f : order) {
+    const Tri& t = mesh.triangles[f];
+    const int r = int(next() % 3);
+    out.triangles.push_back({vid[t[r]], vid[t[(r + 1) % 3]], vid[t[(r + 2) % 3]]});
+  }
+  if (input_face) *input_face = order;
+  return out;
+}
 
 struct MeshBuilder {
   Mesh mesh;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cadseg/canonical.h"
 #include "cadseg/dense.h"
 #include "cadseg/mesh.h"
 #include "cadseg/progress.h"
@@ -29,6 +30,12 @@ struct PipelineParams {
   // seg_miou (bench/quality.sh): real 0.9303 (false) vs 0.9294 (true),
   // synth 0.9519 vs 0.9517, genuine 0.9904 both.
   bool doubly_curved_to_dense = false;
+  // Every stage runs on the canonical order of the mesh (cadseg/canonical.h:
+  // faces by geometry) and the result is mapped back, so that any order of
+  // the same triangles gives the same partition and region ids (numbered by
+  // first input face). false: the stages run in the input's order (the
+  // randomized and greedy choices then follow it).
+  bool canonical_order = true;
   int threads = 0;  // 0 = all cores; output identical for any count
 };
 

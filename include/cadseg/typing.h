@@ -174,10 +174,15 @@ struct TypingPassTime {
 // non-manifold edge (touching bodies of an assembly are separate surfaces).
 // metrics: faceMetrics(scaled). resegment: §4 for freeform regions (empty:
 // none). pass_times (may be null): receives each pass's wall time.
+// input_face (may be null: face order): per face, its index in the input
+// file, when scaled is in another order (cadseg/canonical.h); it breaks the
+// one tie geometry cannot: which copy of exactly coincident bodies a face
+// belongs to (the file lists bodies one after another).
 void typeAndMergeRegions(const Mesh& scaled, const Adjacency& adj, const FaceMetrics& metrics,
                          std::vector<int32_t>& region_of_face, std::vector<Region>& regions,
                          const TypingParams& params = {}, const Resegment& resegment = {},
-                         std::vector<TypingPassTime>* pass_times = nullptr);
+                         std::vector<TypingPassTime>* pass_times = nullptr,
+                         const std::vector<uint32_t>* input_face = nullptr);
 
 // Types one set of faces: the simplest primitive that fits, or freeform.
 // hint: a primitive to try first (type Freeform = none). metrics: faceMetrics(scaled).

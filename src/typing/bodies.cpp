@@ -16,7 +16,10 @@ namespace {
 // At non-manifold edge e, each face continues into the face met first when
 // turning about the edge into the solid behind it (radial order); mutual
 // choices connect, as a two-sided edge does. Adds those links to extra.
-void linkAroundEdge(const Context& cx, uint32_t e, std::vector<std::vector<uint32_t>>& extra) {
+// sheet_rank: per face, the smallest input index in its sheet (component
+// through two-sided edges).
+void linkAroundEdge(const Context& cx, uint32_t e, const std::vector<uint32_t>& sheet_rank,
+                    std::vector<std::vector<uint32_t>>& extra) {
   const Mesh& m = cx.m;
   const Adjacency& adj = cx.adj;
   const double eps = cx.p.coincident_rad;
@@ -44,12 +47,17 @@ void linkAroundEdge(const Context& cx, uint32_t e, std::vector<std::vector<uint3
   std::sort(around.begin(), around.end(), [&](const auto& x, const auto& y) {
     if (std::fabs(x.first - y.first) > eps) return x.first < y.first;
     if (towards[x.second] != towards[y.second]) return towards[x.second] < towards[y.second];
-    return x.second < y.second;
+    const uint32_t fx = adj.edge_he[b + x.second] / 3, fy = adj.edge_he[b + y.second] / 3;
+    if (sheet_rank[fx] != sheet_rank[fy]) return sheet_rank[fx] < sheet_rank[fy];
+    return cx.inputRank(fx) < cx.inputRank(fy);
   });
   // Stacks: runs of faces at one angle facing the same way (identical
   // copies of a face, as duplicated bodies give). A face continues into the
   // face of the same rank in the neighbouring stack, so copy k stays with
-  // copy k.
+  // copy k. Nothing in the geometry tells exact copies apart: ranks follow
+  // the input file, which lists bodies one after another, by sheet (the
+  // smallest input index in the face's sheet) then by face. A body that is
+  // one sheet so keeps its copy number in any order of its faces.
   std::vector<uint32_t> stack_of(k), rank(k), first;
   for (uint32_t r = 0; r < k; ++r) {
     const bool same = r > 0 && std::fabs(around[r].first - around[r - 1].first) <= eps &&
@@ -75,38 +83,46 @@ void linkAroundEdge(const Context& cx, uint32_t e, std::vector<std::vector<uint3
   }
 }
 
-// Per face: its body id (numbered by first face).
-std::vector<int32_t> bodyOfFaces(const Context& cx) {
+// Per face: its component through two-sided edges and, when given, the
+// extra links (numbered by first face).
+std::vector<int32_t> components(const Context& cx, const std::vector<std::vector<uint32_t>>* extra) {
   const size_t nf = cx.m.numFaces();
-  std::vector<std::vector<uint32_t>> extra(nf);
-  for (uint32_t e = 0; e < cx.adj.numEdges(); ++e)
-    if (cx.adj.valence(e) >= 3) linkAroundEdge(cx, e, extra);
-  std::vector<int32_t> body(nf, -1);
+  std::vector<int32_t> comp(nf, -1);
   std::vector<uint32_t> stack;
   int32_t nb = 0;
   for (uint32_t s = 0; s < nf; ++s) {
-    if (body[s] >= 0) continue;
-    body[s] = nb;
+    if (comp[s] >= 0) continue;
+    comp[s] = nb;
     stack.push_back(s);
     while (!stack.empty()) {
       const uint32_t f = stack.back();
       stack.pop_back();
-      for (uint32_t c = 0; c < 3; ++c) {
-        const uint32_t o = cx.adj.pair[3 * f + c];
-        if (o != kNone && body[o / 3] < 0) {
-          body[o / 3] = nb;
-          stack.push_back(o / 3);
-        }
-      }
-      for (uint32_t g : extra[f])
-        if (body[g] < 0) {
-          body[g] = nb;
+      auto visit = [&](uint32_t g) {
+        if (comp[g] < 0) {
+          comp[g] = nb;
           stack.push_back(g);
         }
+      };
+      for (uint32_t c = 0; c < 3; ++c)
+        if (const uint32_t o = cx.adj.pair[3 * f + c]; o != kNone) visit(o / 3);
+      if (extra)
+        for (uint32_t g : (*extra)[f]) visit(g);
     }
     ++nb;
   }
-  return body;
+  return comp;
+}
+
+// Per face: its body id (numbered by first face).
+std::vector<int32_t> bodyOfFaces(const Context& cx) {
+  std::vector<std::vector<uint32_t>> extra(cx.m.numFaces());
+  const std::vector<int32_t> sheet = components(cx, nullptr);
+  std::vector<uint32_t> first(cx.m.numFaces(), UINT32_MAX), sheet_rank(cx.m.numFaces());
+  for (uint32_t f = 0; f < sheet.size(); ++f) first[sheet[f]] = std::min(first[sheet[f]], cx.inputRank(f));
+  for (uint32_t f = 0; f < sheet.size(); ++f) sheet_rank[f] = first[sheet[f]];
+  for (uint32_t e = 0; e < cx.adj.numEdges(); ++e)
+    if (cx.adj.valence(e) >= 3) linkAroundEdge(cx, e, sheet_rank, extra);
+  return components(cx, &extra);
 }
 
 }  // namespace

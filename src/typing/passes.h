@@ -21,6 +21,8 @@ struct Context {
   const FaceMetrics& fm;  // faceMetrics(m)
   const TypingParams& p;
   const Resegment& resegment;  // §4 on a sub-mesh (empty: no re-segmentation)
+  const std::vector<uint32_t>* input_face;  // per face: its input index (null: face order)
+  uint32_t inputRank(uint32_t f) const { return input_face ? (*input_face)[f] : f; }
   Region type(const std::vector<uint32_t>& faces, const Primitive& hint = {}) const {
     return typeFaces(m, fm, faces, p, hint);
   }

@@ -15,8 +15,8 @@ using namespace typing;
 
 void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics& metrics, std::vector<int32_t>& rof,
                          std::vector<Region>& regions, const TypingParams& p, const Resegment& resegment,
-                         std::vector<TypingPassTime>* pass_times) {
-  const Context cx{m, adj, metrics, p, resegment};
+                         std::vector<TypingPassTime>* pass_times, const std::vector<uint32_t>* input_face) {
+  const Context cx{m, adj, metrics, p, resegment, input_face};
   State st{rof, regions, {}, {}, {}, {}, {}, {}};
   // The passes in order; each runs when its parameters enable it.
   struct Pass {
