@@ -41,8 +41,9 @@ int runSegment() {
 
   LoadedMesh lm = loadMesh(g.in);
   const double t_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const Adjacency adj = buildAdjacency(lm.mesh);
-  const MeshInfo info = meshInfo(lm.mesh, adj);
+  // The mesh facts of the report; their adjacency is freed before segment()
+  // builds its own (36 bytes per triangle less at the peak).
+  const MeshInfo info = [&] { return meshInfo(lm.mesh, buildAdjacency(lm.mesh)); }();
 
   ProgressBar bar(!g.quiet && lm.mesh.numFaces() > 20000);
   const Segmentation seg = segment(lm.mesh, params, [&](std::string_view s, double f) { return bar.update(s, f); });

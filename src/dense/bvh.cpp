@@ -12,17 +12,28 @@ float down(double v) { return std::nextafter(static_cast<float>(v), -INFINITY); 
 float up(double v) { return std::nextafter(static_cast<float>(v), INFINITY); }
 }  // namespace
 
-TriangleBvh::TriangleBvh(const Mesh& mesh, int leaf_size) {
-  const size_t n = mesh.numFaces();
+namespace {
+std::vector<uint32_t> allFaces(const Mesh& mesh) {
+  std::vector<uint32_t> f(mesh.numFaces());
+  for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<uint32_t>(i);
+  return f;
+}
+}  // namespace
+
+TriangleBvh::TriangleBvh(const Mesh& mesh, int leaf_size) : TriangleBvh(mesh, allFaces(mesh), leaf_size) {}
+
+TriangleBvh::TriangleBvh(const Mesh& mesh, const std::vector<uint32_t>& faces, int leaf_size) : face_(faces) {
+  const size_t n = faces.size();
   box_.resize(6 * n);
   std::vector<float> cen(3 * n);
-  for (size_t f = 0; f < n; ++f) {
+  for (size_t s = 0; s < n; ++s) {
+    const uint32_t f = faces[s];
     const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
     for (int k = 0; k < 3; ++k) {
       const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
-      box_[6 * f + k] = down(lo);
-      box_[6 * f + 3 + k] = up(hi);
-      cen[3 * f + k] = static_cast<float>(0.5 * (lo + hi));
+      box_[6 * s + k] = down(lo);
+      box_[6 * s + 3 + k] = up(hi);
+      cen[3 * s + k] = static_cast<float>(0.5 * (lo + hi));
     }
   }
   tri_.resize(n);
@@ -83,10 +94,10 @@ void TriangleBvh::query(const Vec3& lo, const Vec3& hi, std::vector<uint32_t>& o
       continue;
     if (nd.count > 0) {
       for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
-        const uint32_t f = tri_[i];
-        const float* b = &box_[6 * f];
+        const uint32_t s = tri_[i];
+        const float* b = &box_[6 * s];
         if (b[0] > qh[0] || b[3] < ql[0] || b[1] > qh[1] || b[4] < ql[1] || b[2] > qh[2] || b[5] < ql[2]) continue;
-        out.push_back(f);
+        out.push_back(face_[s]);
       }
       continue;
     }
@@ -122,8 +133,8 @@ void TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint3
     if (!boxMeetsBall(nd.lo, nd.hi, c, r2)) continue;
     if (nd.count > 0) {
       for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
-        const uint32_t f = tri_[i];
-        if (boxMeetsBall(&box_[6 * f], &box_[6 * f + 3], c, r2)) out.push_back(f);
+        const uint32_t s = tri_[i];
+        if (boxMeetsBall(&box_[6 * s], &box_[6 * s + 3], c, r2)) out.push_back(face_[s]);
       }
       continue;
     }

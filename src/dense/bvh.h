@@ -14,6 +14,9 @@ class TriangleBvh {
   // Builds over every triangle of mesh (degenerate ones included; callers
   // skip them). Deterministic: median splits on the longest centroid axis.
   explicit TriangleBvh(const Mesh& mesh, int leaf_size = 4);
+  // Builds over the listed triangles only (face ids of mesh, each < its face
+  // count); queries return those face ids.
+  TriangleBvh(const Mesh& mesh, const std::vector<uint32_t>& faces, int leaf_size = 4);
 
   // Appends to out the triangles whose box meets the axis-aligned box
   // [lo, hi] (no duplicates, in tree order — deterministic).
@@ -29,8 +32,9 @@ class TriangleBvh {
     uint32_t count;  // leaf: number of triangles; inner: 0
   };
   std::vector<Node> nodes_;
-  std::vector<uint32_t> tri_;
-  std::vector<float> box_;  // per triangle lo[3], hi[3] (float, widened outwards)
+  std::vector<uint32_t> tri_;   // slots, in tree order
+  std::vector<uint32_t> face_;  // per slot: its face id
+  std::vector<float> box_;      // per slot lo[3], hi[3] (float, widened outwards)
 };
 
 }  // namespace cadseg::dense

@@ -173,6 +173,70 @@ double clippedOmega(const Mesh& scaled, const std::vector<Vec3>& normal, const s
   return omega;
 }
 
+// The faces any query can meet: those whose box meets the box of reach
+// around some listed face's centroid (reach: per listed face), found on
+// grids of cells of the largest reach and 8, 64, ... times it: each query
+// box marks its cells on every grid, and a face is tested on the finest grid
+// where its box spans at most 64 cells (conservative: a marked cell may hold
+// no query box there). The BVH then holds only these faces: on a part whose
+// blends are a few percent of it, a few percent of the faces and memory.
+std::vector<uint32_t> facesWithinReach(const Mesh& scaled, const FaceMetrics& fm, const std::vector<uint32_t>& faces,
+                                       const std::vector<double>& reach) {
+  const size_t F = scaled.numFaces();
+  double h = 0;
+  for (double r : reach) h = std::max(h, r);
+  std::vector<uint32_t> out;
+  if (!(h > 0) || !std::isfinite(h) || 4 * faces.size() > F) {  // most of the mesh: no gain
+    out.resize(F);
+    for (size_t f = 0; f < F; ++f) out[f] = uint32_t(f);
+    return out;
+  }
+  // The scaled frame is the unit box: cell indices fit 21 bits (offset).
+  std::vector<double> size;
+  for (double c = std::max(h, 1.0 / (1 << 19));; c *= 8) {
+    size.push_back(c);
+    if (c >= 1) break;
+  }
+  auto cell = [](double x, double c) { return int64_t(std::floor(x / c)) + (1 << 20); };
+  auto key = [](int64_t i, int64_t j, int64_t k) { return uint64_t(i) << 42 | uint64_t(j) << 21 | uint64_t(k); };
+  std::vector<std::vector<uint64_t>> marked(size.size());
+  for (size_t l = 0; l < size.size(); ++l) {
+    const double c = size[l];
+    for (size_t i = 0; i < faces.size(); ++i) {
+      const Vec3& p = fm.centroid[faces[i]];
+      const double r = reach[i];
+      for (int64_t x = cell(p.x - r, c); x <= cell(p.x + r, c); ++x)
+        for (int64_t y = cell(p.y - r, c); y <= cell(p.y + r, c); ++y)
+          for (int64_t z = cell(p.z - r, c); z <= cell(p.z + r, c); ++z) marked[l].push_back(key(x, y, z));
+    }
+    std::sort(marked[l].begin(), marked[l].end());
+    marked[l].erase(std::unique(marked[l].begin(), marked[l].end()), marked[l].end());
+  }
+  for (size_t f = 0; f < F; ++f) {
+    Vec3 lo = scaled.corner(f, 0), hi = lo;
+    for (int k = 1; k < 3; ++k) {
+      const Vec3& p = scaled.corner(f, k);
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    bool near = true;  // a box beyond the unit frame's grids (not scaled): kept
+    for (size_t l = 0; l < size.size(); ++l) {
+      const double c = size[l];
+      const int64_t x0 = cell(lo.x, c), x1 = cell(hi.x, c), y0 = cell(lo.y, c), y1 = cell(hi.y, c);
+      const int64_t z0 = cell(lo.z, c), z1 = cell(hi.z, c);
+      if ((x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > 64) continue;
+      near = false;
+      const std::vector<uint64_t>& m = marked[l];
+      for (int64_t x = x0; x <= x1 && !near; ++x)
+        for (int64_t y = y0; y <= y1 && !near; ++y)
+          for (int64_t z = z0; z <= z1 && !near; ++z) near = std::binary_search(m.begin(), m.end(), key(x, y, z));
+      break;
+    }
+    if (near) out.push_back(uint32_t(f));
+  }
+  return out;
+}
+
 // Exact H of face f (sphere radius r); `local` is scratch for the BVH query.
 double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBvh& bvh, uint32_t f, double r,
               const CurvatureParams& params, std::vector<uint32_t>& local) {
@@ -181,6 +245,7 @@ double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBv
   // Query once with room for the lifted point (|δ| <= max_lift · r).
   local.clear();
   bvh.queryBall(P, r * (1 + params.max_lift), local);
+  std::sort(local.begin(), local.end());  // sums in face order: H does not depend on the tree
   // P lies in its own face's plane (flux 0).
   double omega = clippedOmega(scaled, fm.normal, local, P, r, f);
   if (params.lift_centroid && !(nf == Vec3{})) {
@@ -225,8 +290,13 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   const LengthScales ls = lengthScales(fm, faces, group);
   std::vector<double> H(faces.size(), 0.0);
   if (faces.empty()) return H;
-  const dense::TriangleBvh bvh(scaled);
   const bool paper = params.method == CurvatureMethod::PaperSphere;
+  // Reach of each face's queries: 2r (paper: the sphere points' nearest
+  // triangles), r (1 + max_lift) (exact).
+  std::vector<double> reach(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
+    reach[i] = params.beta_r * ls.of(group[faces[i]]) * (paper ? 2.0 : 1.0 + params.max_lift);
+  const dense::TriangleBvh bvh(scaled, facesWithinReach(scaled, fm, faces, reach));
   if (paper && (params.refine_depth < 0 || params.refine_depth > 8))
     throw Error("meanCurvature: refine_depth must be between 0 and 8 (paper: 3)");
   const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, fm.normal) : dense::PseudoNormals{};
@@ -248,6 +318,7 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       const Vec3& P = fm.centroid[f];
       local.clear();
       bvh.queryBall(P, 2 * r, local);
+      std::sort(local.begin(), local.end());
       const double om = dense::paperSphereOmega(scaled, fm.normal, pn, local, P, r, params.refine_depth);
       const double hp = om / (kPi * r);
       H[i] = std::isfinite(hp) ? hp : 0.0;

@@ -94,6 +94,9 @@ WeldResult weldExact(const Mesh& in) {
       c = {hv, found};
     }
   }
+  // The reserve above guessed high (a closed mesh has about n/6 vertices):
+  // the welded mesh lives through the whole run, so it keeps only its size.
+  r.mesh.positions.shrink_to_fit();
   return r;
 }
 

@@ -126,3 +126,25 @@ TEST(TriangleBvh, SphereNeighbourhoodAndEmptyMesh) {
   none.query({0, 0, 0}, {1, 1, 1}, got);
   EXPECT_TRUE(got.empty());
 }
+
+TEST(TriangleBvh, SubsetReturnsOnlyItsFaces) {
+  const Mesh m = randomSoup(2000, 5);
+  std::vector<uint32_t> subset;
+  for (uint32_t f = 0; f < m.numFaces(); f += 3) subset.push_back(f);
+  const dense::TriangleBvh bvh(m, subset);
+  const dense::TriangleBvh full(m);
+  std::vector<uint32_t> got, want;
+  for (int q = 0; q < 50; ++q) {
+    const Vec3 c{0.02 * q, 0.5, 0.5};
+    got.clear();
+    want.clear();
+    bvh.queryBall(c, 0.2, got);
+    full.queryBall(c, 0.2, want);
+    std::sort(got.begin(), got.end());
+    std::vector<uint32_t> expect;
+    for (uint32_t f : want)
+      if (f % 3 == 0) expect.push_back(f);
+    std::sort(expect.begin(), expect.end());
+    ASSERT_EQ(got, expect) << "query " << q;
+  }
+}

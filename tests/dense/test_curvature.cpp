@@ -142,6 +142,33 @@ TEST(DenseCurvature, ThreadCountInvariant) {
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
 }
 
+// A few listed faces: the BVH holds only the faces within their reach, yet
+// each face's H is bit-identical to the one computed with every face listed
+// (same length scale: the few form their own group).
+TEST(DenseCurvature, FewFacesSameValuesAsAllFaces) {
+  const Mesh m = torus(3.0, 1.0, 120, 40);
+  std::vector<int32_t> group(m.numFaces(), 0);
+  std::vector<uint32_t> few, all;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) {
+    all.push_back(f);
+    if (f % 40 < 6 && f < 1200) {
+      few.push_back(f);
+      group[f] = 1;
+    }
+  }
+  ASSERT_LT(4 * few.size(), m.numFaces());
+  for (const CurvatureMethod method : {CurvatureMethod::Exact, CurvatureMethod::PaperSphere}) {
+    CurvatureParams cp;
+    cp.method = method;
+    const auto a = meanCurvature(m, Adjacency{}, few, group, cp);
+    const auto b = meanCurvature(m, Adjacency{}, all, group, cp);
+    for (size_t i = 0; i < few.size(); ++i) {
+      ASSERT_NE(a[i], 0.0) << "face " << few[i];
+      ASSERT_EQ(a[i], b[few[i]]) << "face " << few[i];
+    }
+  }
+}
+
 TEST(DenseCurvature, RejectsBadInput) {
   const Mesh m = icosphere(1.0, 2);
   const std::vector<int32_t> group(m.numFaces(), 0);
