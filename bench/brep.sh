@@ -4,7 +4,10 @@
 # mesh volume and (STEP read back) vs the source STEP's, mesh -> B-rep deviation (relative to the bounding-box
 # diagonal), time, and the round trip (PREFIX.roundtrip.txt scored by
 # `cadseg eval` against the ground truth, next to the `cadseg segment` score).
+# Also B-spline faces and the share of the mesh area on analytic or B-spline
+# faces (the area of the `cadseg segment` regions not faceted in brep.json).
 # usage: bench/brep.sh [BUILD_DIR] [FOLDER...]   (folders: synth real genuine)
+# BREP_NAMES="a b ...": only those models of each folder.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$HERE/build}
@@ -21,6 +24,7 @@ for folder in "${FOLDERS[@]}"; do
   : >"$rows"
   for gt in "$DATA/$folder"/*.gt.txt; do
     name=$(basename "$gt" .gt.txt)
+    if [ -n "${BREP_NAMES:-}" ] && [[ " $BREP_NAMES " != *" $name "* ]]; then continue; fi
     mesh="$DATA/$folder/$name.stl"
     cmp=()
     [ -f "$DATA/$folder/$name.step" ] && cmp=(--compare-step "$DATA/$folder/$name.step")
@@ -34,20 +38,38 @@ for folder in "${FOLDERS[@]}"; do
     rt=$("$CADSEG" eval "$gt" "$OUT/$name.roundtrip.txt" "$mesh" --json)
     sg=$("$CADSEG" eval "$gt" "$OUT/$name.seg.pred.txt" "$mesh" --json)
     diag=$(python3 -c "import json,sys;b=json.load(open(sys.argv[1]))['input']['bbox'];import math;print(math.dist(b['min'],b['max']))" "$OUT/$name.seg.json")
-    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$t0 $t1" "$diag" "$rt" "$sg" "$OUT/$name.brep.json" >>"$rows"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$t0 $t1" "$diag" "$rt" "$sg" "$OUT/$name.brep.json" "$mesh $OUT/$name.seg.pred.txt" >>"$rows"
   done
   python3 - "$folder" "$rows" <<'PY'
-import json, statistics, sys
+import json, math, statistics, struct, sys
 folder, path = sys.argv[1], sys.argv[2]
+
+def area_on_surfaces(stl, pred, b):
+    # Share of the mesh area in regions with a face on a surface (not faceted).
+    with open(stl, "rb") as f:
+        data = f.read()
+    n = struct.unpack_from("<I", data, 80)[0]
+    labels = [int(l.split()[0]) for l in open(pred)]
+    faceted = {r["region"]: r["faceted"] for r in b["regions"]}
+    tot = on = 0.0
+    for i, t in enumerate(struct.iter_unpack("<12fH", data[84:84 + 50 * n])):
+        a = [t[3] - t[6], t[4] - t[7], t[5] - t[8]]
+        c = [t[9] - t[3], t[10] - t[4], t[11] - t[5]]
+        x = 0.5 * math.sqrt((a[1]*c[2]-a[2]*c[1])**2 + (a[2]*c[0]-a[0]*c[2])**2 + (a[0]*c[1]-a[1]*c[0])**2)
+        tot += x
+        if labels[i] >= 0 and not faceted.get(labels[i], True): on += x
+    return on / tot if tot else 0.0
+
 rows = []
 for line in open(path):
-    name, t, diag, rt, sg, bj = line.rstrip("\n").split("\t")
+    name, t, diag, rt, sg, bj, sp = line.rstrip("\n").split("\t")
     t0, t1 = map(float, t.split())
-    rows.append((name, t1 - t0, float(diag), json.loads(rt), json.loads(sg), json.load(open(bj))))
+    b = json.load(open(bj))
+    rows.append((name, t1 - t0, float(diag), json.loads(rt), json.loads(sg), b, area_on_surfaces(*sp.split(), b)))
 print(f"# {folder}: {len(rows)} models")
-print(f"{'model':12s} {'valid':>5s} {'solid':>5s} {'faces':>6s} {'facet':>6s} {'vol_err':>10s} {'vs_step':>10s} {'dev/diag':>9s} {'rt_miou':>7s} {'seg_miou':>8s} {'time_s':>7s}")
+print(f"{'model':12s} {'valid':>5s} {'solid':>5s} {'faces':>6s} {'facet':>6s} {'bspl':>4s} {'area_on':>7s} {'vol_err':>10s} {'vs_step':>10s} {'dev/diag':>9s} {'rt_miou':>7s} {'seg_miou':>8s} {'time_s':>7s}")
 ve, vs, dv, ratio = [], [], [], []
-for name, dt, diag, rt, sg, b in rows:
+for name, dt, diag, rt, sg, b, ar in rows:
     v = b["volume_rel_error"]
     d = b["mesh_to_brep"]["max"] / diag
     src = b.get("source_step", {}).get("volume", 0)
@@ -60,7 +82,7 @@ for name, dt, diag, rt, sg, b in rows:
     if sg["seg_miou"] > 0:
         ratio.append(rt["seg_miou"] / sg["seg_miou"])
     print(f"{name[:12]:12s} {int(b['valid']):5d} {b['solids']:5d} {b['faces']:6d} {b['faces_by_type']['faceted']:6d} "
-          f"{v:10.2e} {w:10.2e} {d:9.2e} {rt['seg_miou']:7.4f} {sg['seg_miou']:8.4f} {dt:7.2f}")
+          f"{b['faces_by_type'].get('bspline', 0):4d} {ar:7.4f} {v:10.2e} {w:10.2e} {d:9.2e} {rt['seg_miou']:7.4f} {sg['seg_miou']:8.4f} {dt:7.2f}")
 n = len(rows)
 valid = sum(1 for r in rows if r[5]["valid"])
 closed = sum(1 for r in rows if r[5]["closed"])
@@ -72,5 +94,9 @@ if dv: print(f"mesh->B-rep max/diag: median {statistics.median(dv):.2e} max {max
 if ratio: print(f"round trip seg_miou / segment seg_miou: median {statistics.median(ratio):.4f} min {min(ratio):.4f}")
 fac = sum(r[5]['faces_by_type']['faceted'] for r in rows)
 print(f"faceted faces {fac} in {sum(1 for r in rows if r[5]['faceted_regions'])} models")
+bsp = sum(r[5]['faces_by_type'].get('bspline', 0) for r in rows)
+print(f"B-spline faces {bsp} in {sum(1 for r in rows if r[5]['faces_by_type'].get('bspline', 0))} models")
+ars = [r[6] for r in rows]
+if ars: print(f"area on analytic or B-spline faces: median {statistics.median(ars):.4f} min {min(ars):.4f}, at least 99%: {sum(1 for x in ars if x >= 0.99)}/{len(ars)}")
 PY
 done

@@ -67,9 +67,9 @@ int runBrep() {
   if (!g.quiet) {
     for (const std::string& w : r.warnings) warn(w);
     std::cout << fmt::format(
-        "{}: {} regions -> {} faces ({} faceted from {} regions), {} solid(s), {} shell(s), {}; volume {:.6g} "
+        "{}: {} regions -> {} faces ({} faceted from {} regions, {} B-spline), {} solid(s), {} shell(s), {}; volume {:.6g} "
         "(mesh {:.6g}); mesh->B-rep max {:.3g}\n",
-        g.in.path, seg.regions.size(), r.faces, r.faceted_faces, r.faceted_regions, r.solids, r.shells,
+        g.in.path, seg.regions.size(), r.faces, r.faceted_faces, r.faceted_regions, r.bspline_faces, r.solids, r.shells,
         r.valid ? "valid" : "NOT valid", r.brep_volume, r.mesh_volume, r.mesh_to_brep_max);
     std::cout << fmt::format("  wrote {0}.step {0}.brep.json {0}.roundtrip.txt  (segment {1:.3f} s, B-rep {2:.3f} s)\n",
                              g.prefix, t_seg, r.seconds);
@@ -85,14 +85,16 @@ CommandRegistrar reg{
            "Rebuild a B-rep solid from a CAD mesh: segment it (as `cadseg segment`), put each region's face on its "
            "fitted plane, cylinder, cone, sphere or torus, bounded by the region's boundary projected onto its "
            "neighbours' surfaces (edges: exact lines and circles where the points lie on one, else B-splines); "
-           "freeform regions and faces that cannot be built are kept as their triangles (faceted, named in the "
-           "warnings). A solid where the mesh is closed, else a shell. Writes PREFIX.step (AP214; each face named region_<id>_<type>, "
+           "a freeform region (or an analytic one whose face fails) on a B-spline surface fitted to its vertices within "
+           "the curve tolerance when it is a height field over its mean plane; regions and faces that cannot be "
+           "built are kept as their triangles (faceted, named in the warnings with the reason). A solid where the mesh is closed, else a shell. Writes PREFIX.step (AP214; each face named region_<id>_<type>, "
            "region_<id>_<type>_faceted for a faceted region's triangles, and coloured by type as `cadseg view` "
            "colours types, faceted faces grey) and "
-           "PREFIX.roundtrip.txt ('<region> <type>' per triangle: the B-rep face its centroid lies on, for `cadseg eval`) and PREFIX.brep.json: valid (BRepCheck_Analyzer), closed, solids, shells, faces by type, faceted regions, "
+           "PREFIX.roundtrip.txt ('<region> <type>' per triangle: the B-rep face its centroid lies on, for `cadseg eval`) and PREFIX.brep.json: valid (BRepCheck_Analyzer), closed, solids, shells, faces by type (bspline, faceted among them), faceted regions, "
            "edge curve counts, B-rep and mesh volume, mesh->B-rep max/mean distance (mesh vertices to their "
-           "region's surface), the largest boundary-vertex shift, per region its faces, type, surface parameters and "
-           "max deviation, and warnings. Bad input: exit 2, one message, no STEP written");
+           "region's surface), the largest boundary-vertex shift, area_on_surfaces (share of the mesh area not faceted), "
+           "per region its faces, type ('bspline' for a B-spline face, its region_type beside), surface parameters "
+           "(a B-spline's poles), max deviation and area, and warnings. Bad input: exit 2, one message, no STEP written");
        addMeshInput(c, g.in);
        c->add_option("-o,--output", g.prefix, "Output prefix (its folder must exist)")->required();
        c->add_option("--curve-tolerance", g.brep.curve_tolerance,

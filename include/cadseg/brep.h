@@ -22,10 +22,19 @@
 //     as wires, repaired by ShapeFix_Face (pcurves, missing seams); a region
 //     without boundary on a closed surface (a whole sphere or torus) gets the
 //     surface's natural bounds;
-//   - freeform regions, regions whose fit OCCT cannot represent (a lemon
-//     torus: major radius < 0) and regions whose face fails to build or check are kept as their
-//     triangles (one planar face per triangle: "faceted"), named in the
-//     warnings; no B-spline surfaces yet;
+//   - a freeform region becomes one face on a B-spline surface
+//     (src/brep/bspline.cpp): a bicubic height field over the region's mean
+//     plane (every triangle's normal within 80° of the area-weighted mean
+//     normal), least-squares fitted to the region's mesh vertices on a
+//     control net refined until every vertex is within `curve_tolerance`
+//     (the tolerance of the edges and faces), bounded by the same shared
+//     boundary edges as its neighbours (curves beside analytic regions);
+//     an analytic region whose face fails gets the same B-spline try, on
+//     its loops, before it is faceted;
+//   - regions with no such surface (not a height field, no fit within the
+//     tolerance, a lemon torus: major radius < 0) and regions whose face
+//     fails to build or check are kept as their triangles (one planar face
+//     per triangle: "faceted"), named in the warnings with the reason;
 //   - edges are shared between faces by construction; only the faces left
 //     with a free edge (a seam ShapeFix_Face split, the mesh's border) are
 //     sewn, with their neighbours as context, and the sewing's replacements
@@ -108,6 +117,9 @@ struct BrepFaceReport {
   uint32_t brep_faces = 0;  // faces in the B-rep (triangles when faceted)
   Primitive surface;        // the fitted surface used (input units)
   double max_deviation = 0; // largest distance of the region's mesh vertices to the surface
+  bool bspline = false;     // its face is on a B-spline surface (then `surface` is unset)
+  uint32_t poles_u = 0, poles_v = 0;  // the B-spline's control net (bicubic)
+  double area = 0;          // the region's mesh area
 };
 
 struct BrepShapeData;  // the OCCT shape, private to src/brep
@@ -117,6 +129,7 @@ struct BrepResult {
   bool closed = false;  // the mesh has no boundary or non-manifold edge
   uint32_t solids = 0, shells = 0, faces = 0;
   uint32_t faceted_regions = 0, faceted_faces = 0;
+  uint32_t bspline_faces = 0;  // regions on a B-spline face
   double brep_volume = 0;  // BRepGProp volume (0 for a shell)
   double mesh_volume = 0;  // signed tetrahedron volume of the mesh
   // Mesh -> B-rep: every mesh vertex to the surface of each region it

@@ -194,6 +194,48 @@ void validate(const Mesh& mesh, const Segmentation& seg, const BrepParams& p) {
   if (mesh.numFaces() == 0) throw Error("brep: the mesh has no triangles");
 }
 
+// The report of label l (deviations of its mesh vertices: to its surface,
+// or their shift for a faceted one); adds to res's totals.
+BrepFaceReport regionReport(const Mesh& mesh, const Segmentation& seg, const std::vector<std::vector<uint32_t>>& faces_of,
+                            const std::vector<Primitive>& prim, const std::vector<uint8_t>& faceted, const brep::Round& round,
+                            size_t l, BrepResult* res, double* dev_sum, size_t* dev_n) {
+  const size_t nr = seg.regions.size();
+  BrepFaceReport fr;
+  fr.region = l < nr ? int32_t(l) : -1;
+  fr.type = l < nr ? seg.regions[l].type : SurfaceType::Freeform;
+  fr.faceted = faceted[l];
+  fr.brep_faces = round.faces_per_region[l];
+  fr.surface = faceted[l] ? Primitive{} : prim[l];
+  const brep::FreeformFit& bs = round.bspline[l];
+  fr.bspline = !faceted[l] && !bs.surf.IsNull();
+  if (fr.bspline) {
+    fr.surface = Primitive{};
+    fr.poles_u = uint32_t(bs.poles_u), fr.poles_v = uint32_t(bs.poles_v);
+    res->bspline_faces++;
+  }
+  std::set<uint32_t> verts;
+  for (uint32_t f : faces_of[l]) {
+    verts.insert(mesh.triangles[f].begin(), mesh.triangles[f].end());
+    fr.area += 0.5 * norm(cross(mesh.corner(f, 1) - mesh.corner(f, 0), mesh.corner(f, 2) - mesh.corner(f, 0)));
+  }
+  for (uint32_t v : verts) {
+    // A B-spline face: its fit's largest vertex distance (and mean).
+    const double d = faceted[l]   ? norm(round.pos[v] - mesh.positions[v])
+                     : fr.bspline ? bs.mean_dev
+                                  : distanceTo(prim[l], mesh.positions[v]);
+    fr.max_deviation = std::max(fr.max_deviation, fr.bspline ? bs.max_dev : d);
+    *dev_sum += d;
+    ++*dev_n;
+    res->vertex_shift_max = std::max(res->vertex_shift_max, norm(round.pos[v] - mesh.positions[v]));
+  }
+  res->mesh_to_brep_max = std::max(res->mesh_to_brep_max, fr.max_deviation);
+  if (fr.faceted) {
+    res->faceted_regions++;
+    res->faceted_faces += fr.brep_faces;
+  }
+  return fr;
+}
+
 double meshVolume(const Mesh& m) {
   double v = 0;
   for (size_t f = 0; f < m.numFaces(); ++f) v += dot(m.corner(f, 0), cross(m.corner(f, 1), m.corner(f, 2)));
@@ -214,15 +256,27 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   for (uint32_t f = 0; f < mesh.numFaces(); ++f) faces_of[topo.label[f]].push_back(f);
   std::vector<Primitive> prim(nl);
   std::vector<uint8_t> faceted(nl, 1);
+  std::vector<uint8_t> freeform(nl, 0);
   for (int32_t r = 0; r < nr; ++r) {
     prim[r] = seg.regions[r].fit;
     faceted[r] = seg.regions[r].type == SurfaceType::Freeform || prim[r].type == SurfaceType::Freeform;
+    freeform[r] = faceted[r];
+    if (freeform[r]) prim[r] = Primitive{};  // type Freeform: on a B-spline surface or faceted
   }
   const std::vector<Primitive> fitted = prim;
   res.snap = params.snap;
   if (params.snap) res.snaps = brep::snapPrimitives(mesh, faces_of, faceted, &prim);
   res.curve_tolerance = params.curve_tolerance > 0 ? params.curve_tolerance : 1e-4 * bounds(mesh).diagonal();
-  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance};
+  // Freeform regions: a B-spline surface within the tolerance the other
+  // faces are built to, or faceted (the reason in warnings).
+  std::vector<brep::FreeformFit> fits(nl);
+  for (int32_t r = 0; r < nr; ++r) {
+    if (!freeform[r] || faces_of[r].empty()) continue;
+    fits[r] = brep::fitFreeform(mesh, faces_of[r], res.curve_tolerance);
+    if (!fits[r].surf.IsNull()) faceted[r] = 0;
+    else res.warnings.push_back("region " + std::to_string(r) + " (freeform) kept faceted: " + fits[r].why);
+  }
+  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance, fits};
   brep::Round round;
   res.closed = topo.closed;
   if (!topo.closed)
@@ -253,27 +307,7 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   size_t dev_n = 0;
   for (size_t l = 0; l < nl; ++l) {
     if (l == size_t(nr) && faces_of[l].empty()) break;
-    BrepFaceReport fr;
-    fr.region = l < size_t(nr) ? int32_t(l) : -1;
-    fr.type = l < size_t(nr) ? seg.regions[l].type : SurfaceType::Freeform;
-    fr.faceted = faceted[l];
-    fr.brep_faces = round.faces_per_region[l];
-    fr.surface = faceted[l] ? Primitive{} : prim[l];
-    std::set<uint32_t> verts;
-    for (uint32_t f : faces_of[l]) verts.insert(mesh.triangles[f].begin(), mesh.triangles[f].end());
-    for (uint32_t v : verts) {
-      const double d = faceted[l] ? norm(round.pos[v] - mesh.positions[v]) : distanceTo(prim[l], mesh.positions[v]);
-      fr.max_deviation = std::max(fr.max_deviation, d);
-      dev_sum += d;
-      dev_n++;
-      res.vertex_shift_max = std::max(res.vertex_shift_max, norm(round.pos[v] - mesh.positions[v]));
-    }
-    res.mesh_to_brep_max = std::max(res.mesh_to_brep_max, fr.max_deviation);
-    if (fr.faceted) {
-      res.faceted_regions++;
-      res.faceted_faces += fr.brep_faces;
-    }
-    res.regions.push_back(fr);
+    res.regions.push_back(regionReport(mesh, seg, faces_of, prim, faceted, round, l, &res, &dev_sum, &dev_n));
   }
   res.mesh_to_brep_mean = dev_n ? dev_sum / double(dev_n) : 0;
   if (params.label_triangles) brep::labelTriangles(mesh, topo, round.region_face, prim, res.curve_tolerance, &res.face_of_triangle);

@@ -104,6 +104,17 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
                          bool flip, double tol, std::string* why);
 // Whether the surface's normal at the point nearest p agrees with n.
 bool normalAgrees(const Handle(Geom_Surface)& surf, const Vec3& p, const Vec3& n);
+// A freeform region's B-spline surface (src/brep/bspline.cpp): a bicubic
+// height field over the region's mean plane, least squares on its mesh
+// vertices, accepted when every vertex is within tol of it. Null surf and
+// why set when the region is no height field or no net fits within tol.
+struct FreeformFit {
+  Handle(Geom_Surface) surf;
+  double max_dev = 0, mean_dev = 0;  // vertex distances to the surface (first order)
+  int poles_u = 0, poles_v = 0;
+  std::string why;
+};
+FreeformFit fitFreeform(const Mesh& mesh, const std::vector<uint32_t>& faces, double tol);
 // One planar face per triangle (vertices from eb). Degenerate triangles are
 // skipped and counted in *skipped.
 std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32_t>& faces,
@@ -118,6 +129,9 @@ struct Context {
   const std::vector<Primitive>& prim;                  // per label (Freeform when none)
   const BrepParams& params;
   double tol;
+  // per label: the B-spline fit of a freeform label (prim type Freeform,
+  // not faceted), made before the rounds; empty fits elsewhere
+  const std::vector<FreeformFit>& freeform;
 };
 struct Round {
   std::vector<Vec3> pos;                 // boundary vertices projected
@@ -127,6 +141,7 @@ struct Round {
   std::vector<int32_t> failed;           // analytic labels whose face failed this round
   std::vector<std::string> why;
   std::vector<TopoDS_Face> region_face;  // per label: the analytic face (null if faceted)
+  std::vector<FreeformFit> bspline;      // per label: its B-spline surface's fit (surf null: none)
   EdgeCounts counts;
   size_t skipped = 0;                    // degenerate triangles left out of faceted faces
 };
@@ -151,7 +166,7 @@ class Construction {
   std::vector<std::vector<TopoDS_Edge>> chain_edges_;
   std::vector<EdgeCounts> chain_kind_;                         // the curve each chain got
   std::vector<Handle(Geom_Surface)> surf_;
-  std::vector<uint8_t> flip_, surf_made_, prev_;
+  std::vector<uint8_t> flip_, surf_made_, prev_, tried_bspline_;
   std::vector<size_t> skipped_;
   std::vector<std::vector<TopoDS_Face>> faceted_faces_;
   std::vector<const Primitive*> prims_;

@@ -116,7 +116,9 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
     const gp_Pnt p(c.x, c.y, c.z);
     double best = std::numeric_limits<double>::infinity();
     for (int32_t l : cand) {
-      const double d = distanceTo(prim[l], c);
+      // A B-spline face's distance: the projection's (below).
+      const bool bspline = prim[l].type == SurfaceType::Freeform;
+      double d = bspline ? 0 : distanceTo(prim[l], c);
       if (d >= best) continue;
       try {
         if (sas[l].IsNull()) {
@@ -124,6 +126,7 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
           poly[l] = std::make_unique<FacePolygons>(region_face[l], tol);
         }
         const gp_Pnt2d uv = sas[l]->ValueOfUV(p, tol);
+        if (bspline && (d = sas[l]->Gap()) >= best) continue;
         if (poly[l]->locate({uv.X(), uv.Y()}) == Where::Out) continue;
       } catch (const Standard_Failure&) {
         continue;

@@ -133,7 +133,7 @@ std::string encodeBrepJson(const BrepResult& r) {
   j["faces"] = r.faces;
   std::map<std::string, uint32_t> by_type;
   for (const BrepFaceReport& f : r.regions)
-    if (!f.faceted) by_type[toString(f.type)] += f.brep_faces;
+    if (!f.faceted) by_type[f.bspline ? "bspline" : toString(f.type)] += f.brep_faces;
   nlohmann::ordered_json types(by_type);
   types["faceted"] = r.faceted_faces;
   j["faces_by_type"] = types;
@@ -147,13 +147,22 @@ std::string encodeBrepJson(const BrepResult& r) {
   j["vertex_shift_max"] = r.vertex_shift_max;
   j["curve_tolerance"] = r.curve_tolerance;
   nlohmann::ordered_json regions = nlohmann::ordered_json::array();
-  for (const BrepFaceReport& f : r.regions)
-    regions.push_back({{"region", f.region},
-                       {"type", toString(f.type)},
-                       {"faceted", f.faceted},
-                       {"brep_faces", f.brep_faces},
-                       {"params", primitiveJson(f.surface.type, f.surface)},
-                       {"max_deviation", f.max_deviation}});
+  double area = 0, on_surfaces = 0;
+  for (const BrepFaceReport& f : r.regions) {
+    // A B-spline face says so as its type; its region's type beside it.
+    nlohmann::ordered_json e{{"region", f.region}, {"type", f.bspline ? "bspline" : toString(f.type)}};
+    if (f.bspline) e["region_type"] = toString(f.type);
+    e["faceted"] = f.faceted;
+    e["brep_faces"] = f.brep_faces;
+    e["params"] = f.bspline ? nlohmann::ordered_json{{"degree", 3}, {"poles_u", f.poles_u}, {"poles_v", f.poles_v}}
+                            : primitiveJson(f.surface.type, f.surface);
+    e["max_deviation"] = f.max_deviation;
+    e["area"] = f.area;
+    regions.push_back(std::move(e));
+    area += f.area;
+    if (!f.faceted && f.region >= 0) on_surfaces += f.area;
+  }
+  j["area_on_surfaces"] = area > 0 ? on_surfaces / area : 0.0;
   j["regions"] = std::move(regions);
   if (r.snap) {
     nlohmann::ordered_json snaps = nlohmann::ordered_json::array();

@@ -60,12 +60,14 @@ Construction::Construction(const Context& c) : c_(c), eb_(round_.pos, c.tol) {
   round_.pos = c.mesh.positions;
   round_.faces_per_region.assign(nl, 0);
   round_.region_face.assign(nl, TopoDS_Face());
+  round_.bspline.assign(nl, FreeformFit{});
+  tried_bspline_.assign(nl, 0);
 }
 
 void Construction::project(uint32_t v, const std::vector<uint8_t>& faceted, std::vector<uint32_t>* moved) {
   prims_.clear();
-  for (int32_t l : c_.topo.labels_at[v])
-    if (!faceted[l]) prims_.push_back(&c_.prim[l]);
+  for (int32_t l : c_.topo.labels_at[v])  // a B-spline label's vertices stay where its fit put them
+    if (!faceted[l] && c_.prim[l].type != SurfaceType::Freeform) prims_.push_back(&c_.prim[l]);
   const Vec3 p = projectOnto(prims_, c_.mesh.positions[v], c_.params.projection_iterations, c_.params.projection_damping);
   if (p.x == round_.pos[v].x && p.y == round_.pos[v].y && p.z == round_.pos[v].z) return;
   round_.pos[v] = p;
@@ -101,17 +103,46 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
       for (const TopoDS_Edge& e : chain_edges_[i])
         b.UpdateEdge(e, Handle(Geom2d_Curve)(), surf_[l], TopLoc_Location(), BRep_Tool::Tolerance(e));
   }
+  Vec3 p, n;
   if (!surf_made_[l]) {
-    Vec3 p, n;
     sample(c_.mesh, c_.faces_of[l], &p, &n);
-    surf_[l] = makeSurface(c_.prim[l], p);
+    if (c_.prim[l].type == SurfaceType::Freeform) {
+      round_.bspline[l] = c_.freeform[l];
+      surf_[l] = round_.bspline[l].surf;
+    } else {
+      surf_[l] = makeSurface(c_.prim[l], p);
+    }
     flip_[l] = !surf_[l].IsNull() && !normalAgrees(surf_[l], p, n);
     surf_made_[l] = 1;
   }
-  std::string why = "OCCT has no such surface";
+  const bool freeform = c_.prim[l].type == SurfaceType::Freeform;
+  std::string why = freeform ? "B-spline face: " + round_.bspline[l].why : "OCCT has no such surface";
   TopoDS_Face f;
-  if (!surf_[l].IsNull())
-    f = analyticFace(surf_[l], regionLoops(c_.topo, int32_t(l), chains_of_[l], chain_edges_), flip_[l], c_.tol, &why);
+  const auto loops = regionLoops(c_.topo, int32_t(l), chains_of_[l], chain_edges_);
+  if (!surf_[l].IsNull()) {
+    f = analyticFace(surf_[l], loops, flip_[l], c_.tol, &why);
+    if (f.IsNull() && freeform) why = "B-spline face: " + why;
+  }
+  if (f.IsNull() && !freeform && !tried_bspline_[l]) {
+    // The analytic face failed: the same loops on a B-spline fit of the
+    // region's vertices, once (a later round keeps it as its surface).
+    tried_bspline_[l] = 1;
+    FreeformFit fit = fitFreeform(c_.mesh, c_.faces_of[l], c_.tol);
+    std::string why2 = fit.why;
+    if (!fit.surf.IsNull()) {
+      sample(c_.mesh, c_.faces_of[l], &p, &n);
+      const bool fl = !normalAgrees(fit.surf, p, n);
+      f = analyticFace(fit.surf, loops, fl, c_.tol, &why2);
+      if (!f.IsNull()) {
+        surf_[l] = fit.surf;
+        flip_[l] = fl;
+        round_.bspline[l] = fit;
+      } else {
+        why2 = "B-spline face: " + why2;
+      }
+    }
+    if (f.IsNull()) why += "; " + why2;
+  }
   if (f.IsNull()) {
     round_.failed.push_back(int32_t(l));
     round_.why.push_back(why);
