@@ -230,14 +230,14 @@ FreeformFit fitFreeform(const Mesh& mesh, const std::vector<uint32_t>& faces, do
     if (size_t(net.nu() * net.nv()) > 2 * local.size() + 16) break;  // more controls than the data carries
     if (!solve(f, local, &net)) break;
     worst = 0;
-    double sum = 0;
+    double dsum = 0;
     for (const Vec3& p : local) {
       double gx = 0, gy = 0;
       const double z = net.eval(f, p.x, p.y, &gx, &gy);
       // Distance to the tangent plane at the foot: first order in the error.
       const double d = std::fabs(z - p.z) / std::sqrt(1 + gx * gx + gy * gy);
       worst = std::max(worst, d);
-      sum += d;
+      dsum += d;
       if (worst > tol) break;
     }
     if (worst <= tol) {
@@ -248,7 +248,7 @@ FreeformFit fitFreeform(const Mesh& mesh, const std::vector<uint32_t>& faces, do
         return out;
       }
       out.max_dev = worst;
-      out.mean_dev = sum / double(local.size());
+      out.mean_dev = dsum / double(local.size());
       out.poles_u = net.nu(), out.poles_v = net.nv();
       return out;
     }

@@ -1,7 +1,6 @@
 // B-rep export, beyond the paper: the construction of include/cadseg/brep.h
 // (projection, edges, faces with faceted fallback, shell or solid, check).
 #include <BRepBuilderAPI_MakeSolid.hxx>
-#include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -133,7 +132,7 @@ TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const
   const std::vector<std::string> warnings0 = *warnings;
   TopoDS_Shape shape;
   for (;;) {
-    shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
+    shape = constructBsplines(ctx, seg, faceted, round, warnings, label_of_face, valid);
     std::vector<uint8_t> undo(prim->size(), 0);
     bool any = false;
     for (const BrepSnap& s : *snaps)
@@ -149,7 +148,6 @@ TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const
     *faceted = faceted0;
     *warnings = warnings0;
   }
-  *valid = BRepCheck_Analyzer(shape).IsValid();
   if (*valid || snaps->empty()) return shape;
   const std::vector<Primitive> snapped = *prim;
   *prim = fitted;  // ctx.prim is *prim
@@ -157,8 +155,9 @@ TopoDS_Shape constructSnapped(const Context& ctx, const Segmentation& seg, const
   Round round1;
   std::vector<std::string> warnings1 = warnings0;
   TopTools_DataMapOfShapeInteger label1;
-  const TopoDS_Shape plain = construct(ctx, seg, &faceted1, &round1, &warnings1, &label1);
-  if (!BRepCheck_Analyzer(plain).IsValid()) {
+  bool plain_valid = false;
+  const TopoDS_Shape plain = constructBsplines(ctx, seg, &faceted1, &round1, &warnings1, &label1, &plain_valid);
+  if (!plain_valid) {
     *prim = snapped;
     return shape;
   }
@@ -276,19 +275,18 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
     if (!fits[r].surf.IsNull()) faceted[r] = 0;
     else res.warnings.push_back("region " + std::to_string(r) + " (freeform) kept faceted: " + fits[r].why);
   }
-  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance, fits};
+  std::vector<uint8_t> no_bspline(nl, 0);
+  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance, fits, &no_bspline};
   brep::Round round;
   res.closed = topo.closed;
   if (!topo.closed)
     res.warnings.push_back("the mesh is not closed (border or non-manifold edges): the B-rep is a shell, not a solid");
   auto data = std::make_shared<BrepShapeData>();
-  bool snapped_valid = false;
   const TopoDS_Shape shape =
       params.snap ? brep::constructSnapped(ctx, seg, fitted, &prim, &res.snaps, &faceted, &round, &res.warnings,
-                                           &data->label_of_face, &snapped_valid)
-                  : brep::construct(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face);
+                                           &data->label_of_face, &res.valid)
+                  : brep::constructBsplines(ctx, seg, &faceted, &round, &res.warnings, &data->label_of_face, &res.valid);
   if (round.skipped) res.warnings.push_back(std::to_string(round.skipped) + " degenerate triangles left out of faceted faces");
-  res.valid = params.snap ? snapped_valid : BRepCheck_Analyzer(shape).IsValid();
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) res.solids++;
   for (TopExp_Explorer ex(shape, TopAbs_SHELL); ex.More(); ex.Next()) res.shells++;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) res.faces++;

@@ -132,6 +132,10 @@ struct Context {
   // per label: the B-spline fit of a freeform label (prim type Freeform,
   // not faceted), made before the rounds; empty fits elsewhere
   const std::vector<FreeformFit>& freeform;
+  // per label: 1 = no B-spline face for it (a freeform one then comes in
+  // faceted; an analytic one skips the B-spline try); set by
+  // constructBsplines between constructions
+  std::vector<uint8_t>* no_bspline;
 };
 struct Round {
   std::vector<Vec3> pos;                 // boundary vertices projected
@@ -171,6 +175,18 @@ class Construction {
   std::vector<std::vector<TopoDS_Face>> faceted_faces_;
   std::vector<const Primitive*> prims_;
 };
+
+// The rounds until every face builds and, on a closed mesh, every shell
+// closes (src/brep/build.cpp).
+TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
+                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face);
+// construct() made again until no analytic face failed beside a B-spline
+// face or try (src/brep/bspline_guard.cpp), so B-spline faces never cost a
+// neighbour its face; and, when the B-rep is then not valid while the one
+// with no B-spline face is, that one (warned). *valid: BRepCheck_Analyzer.
+TopoDS_Shape constructBsplines(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
+                               std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face,
+                               bool* valid);
 
 // Round trip (src/brep/labels.cpp): per triangle, the label of the B-rep
 // face its centroid lies on, among the labels of its corners (a faceted

@@ -123,7 +123,7 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
     f = analyticFace(surf_[l], loops, flip_[l], c_.tol, &why);
     if (f.IsNull() && freeform) why = "B-spline face: " + why;
   }
-  if (f.IsNull() && !freeform && !tried_bspline_[l]) {
+  if (f.IsNull() && !freeform && !tried_bspline_[l] && !(*c_.no_bspline)[l]) {
     // The analytic face failed: the same loops on a B-spline fit of the
     // region's vertices, once (a later round keeps it as its surface).
     tried_bspline_[l] = 1;

@@ -26,7 +26,8 @@ TEST(BrepRounds, AFallbackRebuildsOnlyWhatItTouchesAndMatchesAFreshBuild) {
   ASSERT_GE(victim, 0);
   const BrepParams params;
   const std::vector<brep::FreeformFit> no_fits(size_t(nr) + 1);  // freeform regions stay faceted here
-  const brep::Context ctx{fx.mesh, topo, faces_of, prim, params, 1e-4 * bounds(fx.mesh).diagonal(), no_fits};
+  std::vector<uint8_t> no_bspline(size_t(nr) + 1, 1);
+  const brep::Context ctx{fx.mesh, topo, faces_of, prim, params, 1e-4 * bounds(fx.mesh).diagonal(), no_fits, &no_bspline};
   brep::Construction inc(ctx);
   const brep::Round first = inc.update(faceted);
   ASSERT_TRUE(first.failed.empty());
