@@ -106,14 +106,36 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
       (*out)[f] = own;
       continue;
     }
+    const Vec3 c = (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
+    const gp_Pnt p(c.x, c.y, c.z);
+    auto where = [&](int32_t l) {  // the centroid against face l's loops
+      if (sas[l].IsNull()) {
+        sas[l] = new ShapeAnalysis_Surface(BRep_Tool::Surface(region_face[l]));
+        poly[l] = std::make_unique<FacePolygons>(region_face[l], tol);
+      }
+      const gp_Pnt2d uv = sas[l]->ValueOfUV(p, tol);
+      return poly[l]->locate({uv.X(), uv.Y()});
+    };
+    // A B-spline face is fitted to its own triangles: one whose centroid is
+    // inside its loops, or within tol of one, lies on it (near a tangent
+    // neighbour, that neighbour's surface can pass closer to the chord's
+    // centroid); another's centroid only when strictly inside (outside its
+    // loops a B-spline surface is an extrapolation that may pass close by).
+    if (prim[own].type == SurfaceType::Freeform) {
+      try {
+        if (where(own) != Where::Out) {
+          (*out)[f] = own;
+          continue;
+        }
+      } catch (const Standard_Failure&) {
+      }
+    }
     cand.clear();
-    for (int c = 0; c < 3; ++c)
-      for (int32_t l : topo.labels_at[mesh.triangles[f][c]])
+    for (int k = 0; k < 3; ++k)
+      for (int32_t l : topo.labels_at[mesh.triangles[f][k]])
         if (!region_face[l].IsNull()) cand.push_back(l);
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-    const Vec3 c = (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
-    const gp_Pnt p(c.x, c.y, c.z);
     double best = std::numeric_limits<double>::infinity();
     for (int32_t l : cand) {
       // A B-spline face's distance: the projection's (below).
@@ -121,13 +143,9 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
       double d = bspline ? 0 : distanceTo(prim[l], c);
       if (d >= best) continue;
       try {
-        if (sas[l].IsNull()) {
-          sas[l] = new ShapeAnalysis_Surface(BRep_Tool::Surface(region_face[l]));
-          poly[l] = std::make_unique<FacePolygons>(region_face[l], tol);
-        }
-        const gp_Pnt2d uv = sas[l]->ValueOfUV(p, tol);
+        const Where w = where(l);
         if (bspline && (d = sas[l]->Gap()) >= best) continue;
-        if (poly[l]->locate({uv.X(), uv.Y()}) == Where::Out) continue;
+        if (w == Where::Out || (bspline && w != Where::In)) continue;
       } catch (const Standard_Failure&) {
         continue;
       }
