@@ -1,7 +1,9 @@
 // Torus-row chains (beyond the paper): §4 finds a torus's grid rows as
 // cones. Two coaxial circles lie on a cone and three on a torus, so a pair
 // of rows proves nothing: the chain of smooth coaxial cone (or torus)
-// neighbours through the merging pair is ordered along the profile; its
+// neighbours through the merging pair is ordered along the profile (a row
+// may come in pieces that lie exactly on one surface, cut apart by a strip
+// across the rows); its
 // contiguous runs holding both and at least three rows (a merged torus
 // counts three), longest first, are tried as one torus or sphere.
 #include <algorithm>
@@ -27,45 +29,65 @@ RowNeighbours rowNeighbours(const Context& cx, const RegionGraph& g, const std::
 
 namespace {
 
-// The distinct roots next to root r that are rows coaxial with axis_of.
-std::vector<int32_t> chainNbrs(const Context& cx, RegionGraph& g, int32_t r, const Primitive& axis_of,
-                               const RowNeighbours& nbr) {
-  std::vector<int32_t> out;
-  for (int32_t k : g.united[r]) {
-    const auto it = nbr.of.find(k);
-    if (it == nbr.of.end()) continue;
-    for (int32_t o : it->second) {
-      const int32_t q = g.find(o);
-      if (q == r || std::find(out.begin(), out.end(), q) != out.end()) continue;
-      if (rowLike(g.prim[q]) && coaxial(axis_of, g.prim[q], cx.p)) out.push_back(q);
+using Group = std::vector<int32_t>;  // one row: its pieces (roots)
+
+// The distinct roots next to the group's roots that are rows coaxial with axis_of.
+Group chainNbrs(const Context& cx, RegionGraph& g, const Group& grp, const Primitive& axis_of,
+                const RowNeighbours& nbr) {
+  Group out;
+  for (int32_t r : grp)
+    for (int32_t k : g.united[r]) {
+      const auto it = nbr.of.find(k);
+      if (it == nbr.of.end()) continue;
+      for (int32_t o : it->second) {
+        const int32_t q = g.find(o);
+        if (std::find(grp.begin(), grp.end(), q) != grp.end() || std::find(out.begin(), out.end(), q) != out.end())
+          continue;
+        if (rowLike(g.prim[q]) && coaxial(axis_of, g.prim[q], cx.p)) out.push_back(q);
+      }
     }
-  }
   return out;
 }
 
+// Pieces of one row (a strip across the rows cut it apart, or §4 found its
+// halves apart): every piece's vertices lie on the first's surface to CAD
+// precision.
+bool oneRow(const Context& cx, RegionGraph& g, const Group& grp) {
+  for (size_t k = 1; k < grp.size(); ++k) {
+    const Sample s = sampleFaces(cx.m, cx.fm, g.faces[grp[k]]);
+    if (!(evaluateFit(g.prim[grp[0]], s.pts).max_dev <= exactTolerance(cx.p, s.size))) return false;
+  }
+  return true;
+}
+
+bool inChain(const std::vector<Group>& side, int32_t q) {
+  for (const Group& grp : side)
+    if (std::find(grp.begin(), grp.end(), q) != grp.end()) return true;
+  return false;
+}
+
 // The chain through big and small, walked both ways from their link up to
-// row_max_chain pieces a side; empty on a branching chain. ib: big's position
-// (small follows it).
-std::vector<int32_t> walkChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small,
-                               const RowNeighbours& nbr, size_t& ib) {
+// row_max_chain rows a side; a row may be several pieces of one surface;
+// empty on a branching chain. ib: big's position (small follows it).
+std::vector<Group> walkChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small,
+                             const RowNeighbours& nbr, size_t& ib) {
   const Primitive axis_of = g.prim[big];
-  std::vector<int32_t> left{big}, right{small};
-  for (std::vector<int32_t>* side : {&left, &right}) {
-    int32_t prev = side == &left ? small : big;
-    int32_t cur = side->back();
+  std::vector<Group> left{{big}}, right{{small}};
+  for (std::vector<Group>* side : {&left, &right}) {
+    Group prev = side == &left ? Group{small} : Group{big};
     while (side->size() < cx.p.row_max_chain) {
-      std::vector<int32_t> nx = chainNbrs(cx, g, cur, axis_of, nbr);
-      nx.erase(std::remove(nx.begin(), nx.end(), prev), nx.end());
-      if (nx.size() > 1) return {};
-      if (nx.empty() || std::find(left.begin(), left.end(), nx[0]) != left.end() ||
-          std::find(right.begin(), right.end(), nx[0]) != right.end())
-        break;
-      prev = cur;
-      cur = nx[0];
-      side->push_back(cur);
+      Group nx = chainNbrs(cx, g, side->back(), axis_of, nbr);
+      nx.erase(std::remove_if(nx.begin(), nx.end(),
+                              [&](int32_t q) { return std::find(prev.begin(), prev.end(), q) != prev.end(); }),
+               nx.end());
+      if (nx.size() > 1 && !oneRow(cx, g, nx)) return {};
+      const auto seen = [&](int32_t q) { return inChain(left, q) || inChain(right, q); };
+      if (nx.empty() || std::any_of(nx.begin(), nx.end(), seen)) break;
+      prev = side->back();
+      side->push_back(nx);
     }
   }
-  std::vector<int32_t> chain(left.rbegin(), left.rend());
+  std::vector<Group> chain(left.rbegin(), left.rend());
   chain.insert(chain.end(), right.begin(), right.end());
   ib = left.size() - 1;
   return chain;
@@ -76,10 +98,10 @@ std::vector<int32_t> walkChain(const Context& cx, RegionGraph& g, int32_t big, i
 bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr) {
   const TypingParams& p = cx.p;
   size_t ib = 0;
-  const std::vector<int32_t> chain = walkChain(cx, g, big, small, nbr, ib);
+  const std::vector<Group> chain = walkChain(cx, g, big, small, nbr, ib);
   if (chain.empty()) return false;
   const size_t is = ib + 1;
-  auto rowsOf = [&](int32_t r) { return g.prim[r].type == SurfaceType::Torus ? 3 : 1; };
+  auto rowsOf = [&](const Group& grp) { return g.prim[grp[0]].type == SurfaceType::Torus ? 3 : 1; };
   // Runs [i, j] containing ib and is, longest first (then leftmost).
   std::vector<std::pair<size_t, size_t>> runs;
   for (size_t i = 0; i <= ib; ++i)
@@ -90,21 +112,24 @@ bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small
     size_t nfaces = 0;
     for (size_t k = i; k <= j; ++k) {
       nrows += rowsOf(chain[k]);
-      nfaces += g.faces[chain[k]].size();
+      for (int32_t r : chain[k]) nfaces += g.faces[r].size();
     }
     if (nrows < 3 || nfaces > p.row_max_faces) continue;
     std::vector<uint32_t> uf;
-    for (size_t k = i; k <= j; ++k) uf.insert(uf.end(), g.faces[chain[k]].begin(), g.faces[chain[k]].end());
+    for (size_t k = i; k <= j; ++k)
+      for (int32_t r : chain[k]) uf.insert(uf.end(), g.faces[r].begin(), g.faces[r].end());
     const Region u = cx.type(uf, g.prim[big].type == SurfaceType::Torus ? g.prim[big] : g.prim[small]);
     if (u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) continue;
     // Exact: a tessellated torus's vertices lie on it to float noise; a
     // true cone row tangent to a torus fillet only comes close.
     if (!(u.rms <= exactTolerance(p, sampleFaces(cx.m, cx.fm, uf).size))) continue;
-    int32_t root = chain[i];
+    int32_t root = chain[i][0];
     for (size_t k = i; k <= j; ++k)
-      if (g.area[chain[k]] > g.area[root]) root = chain[k];
+      for (int32_t r : chain[k])
+        if (g.area[r] > g.area[root]) root = r;
     for (size_t k = i; k <= j; ++k)
-      if (chain[k] != root) g.unite(chain[k], root);
+      for (int32_t r : chain[k])
+        if (r != root) g.unite(r, root);
     g.prim[root] = u.fit;
     return true;
   }

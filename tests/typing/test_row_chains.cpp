@@ -3,6 +3,7 @@
 // the chain of coaxial rows merges into the one torus that fits them exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "typing/typing_util.h"
@@ -59,4 +60,32 @@ TEST(TypingRowChains, OffOrTooFewFacesTheRowsStayCones) {
   TypingParams small;
   small.row_max_faces = 3 * 2 * 48 - 1;  // a run of three rows has 288 faces
   EXPECT_EQ(mergeRows(small).size(), 5u);
+}
+
+// Rows 2-4 cut in two by two strips across them (meridian columns, as §4
+// can find them: each fits a cylinder of about the minor radius), rows 0-1
+// whole: row 1 meets both pieces of row 2, which lie on one cone, so the
+// chain still runs along the profile and the rows merge into the torus.
+TEST(TypingRowChains, RowsCutByStripsAcrossThemStillMerge) {
+  std::vector<int32_t> labels;
+  const int rows = 5, n = 48;
+  const Mesh m = torusBand(30, 10, 20, 70, rows, n, labels);
+  for (size_t f = 0; f < labels.size(); ++f) {
+    const int i = int(f / 2) % n, j = labels[f];
+    if (j < 2) continue;
+    if (i == 0 || i == n / 2) labels[f] = rows + (i == 0 ? 0 : 1);  // the strips
+    else if (i > n / 2) labels[f] += rows + 2;                      // a row's second piece
+  }
+  test::PassRig rig(normalized(m), labels, {});
+  rig.typeAll();
+  const auto rs = rig.mergeWith(typing::mergeSurfaces);
+
+  const Region* torus = nullptr;
+  for (const Region& r : rs)
+    if (std::find(r.faces.begin(), r.faces.end(), 2u) != r.faces.end()) torus = &r;  // face 2: row 0, first piece
+  ASSERT_NE(torus, nullptr);
+  EXPECT_EQ(torus->type, SurfaceType::Torus);
+  size_t row_faces = 0;
+  for (size_t f = 0; f < labels.size(); ++f) row_faces += labels[f] != rows && labels[f] != rows + 1;
+  EXPECT_GE(torus->faces.size(), row_faces);
 }
