@@ -115,8 +115,12 @@ std::vector<int32_t> components(const Context& cx, const std::vector<std::vector
 
 // Per face: its body id (numbered by first face).
 std::vector<int32_t> bodyOfFaces(const Context& cx) {
+  std::vector<int32_t> sheet = components(cx, nullptr);
+  // Without a non-manifold edge the sheets are the bodies.
+  bool touching = false;
+  for (uint32_t e = 0; e < cx.adj.numEdges() && !touching; ++e) touching = cx.adj.valence(e) >= 3;
+  if (!touching) return sheet;
   std::vector<std::vector<uint32_t>> extra(cx.m.numFaces());
-  const std::vector<int32_t> sheet = components(cx, nullptr);
   std::vector<uint32_t> first(cx.m.numFaces(), UINT32_MAX), sheet_rank(cx.m.numFaces());
   for (uint32_t f = 0; f < sheet.size(); ++f) first[sheet[f]] = std::min(first[sheet[f]], cx.inputRank(f));
   for (uint32_t f = 0; f < sheet.size(); ++f) sheet_rank[f] = first[sheet[f]];
