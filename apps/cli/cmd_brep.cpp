@@ -10,6 +10,7 @@
 #include "cadseg/error.h"
 #include "cadseg/io.h"
 #include "cadseg/pipeline.h"
+#include "cadseg/step.h"
 #include "cli.h"
 #include "params.h"
 #include "progress.h"
@@ -57,7 +58,14 @@ int runBrep() {
     j["step_readback"]["named_faces"] = named;
     j["step_readback"]["coloured_faces"] = coloured;
   }
-  if (!g.compare_step.empty()) j["source_step"] = stepJson(source);
+  if (!g.compare_step.empty()) {
+    j["source_step"] = stepJson(source);
+    // The B-rep written against the source's surfaces (points on its faces).
+    const SourceComparison c = compareToSource(g.prefix + ".step", lm.mesh, g.compare_step);
+    for (const auto& [key, x] : {std::pair{"brep_to_source", c.part}, std::pair{"mesh_to_source", c.mesh}})
+      j["source_step"][key] = {{"max", x.max}, {"mean", x.mean},   {"p99", x.p99},
+                               {"points", x.points}, {"far", x.far}, {"reference_deflection", x.reference_deflection}};
+  }
   writeFileAtomic(g.prefix + ".brep.json", j.dump(2) + "\n");
   // Round trip: each triangle labelled by the B-rep face its centroid lies on.
   std::string rt;
@@ -127,7 +135,11 @@ CommandRegistrar reg{
                    "that carry a name and a colour in the JSON (step_readback)");
        c->add_option("--compare-step", g.compare_step,
                      "A source STEP of the same part: its solids, faces, validity and volume go in the JSON "
-                     "(source_step), next to step_readback")
+                     "(source_step), next to step_readback, and the distance from the written B-rep's faces to the "
+                     "source's (source_step.brep_to_source: max, mean, p99 over the nodes of an OCCT mesh of "
+                     "PREFIX.step at 2e-4 of the diagonal, to the source's OCCT mesh at 2e-5, whose deflection is "
+                     "given; points beyond 1% of the diagonal count as far), and the input mesh's own (mesh_to_source: its vertices, "
+                     "edge midpoints and centroids against the same source mesh)")
            ->check(CLI::ExistingFile);
        c->add_option("--threads", g.threads, "Worker threads of the segmentation (0 = all cores)")
            ->capture_default_str()

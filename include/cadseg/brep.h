@@ -33,22 +33,34 @@
 //     its loops, before it is faceted;
 //   - regions with no such surface (not a height field, no fit within the
 //     tolerance, a lemon torus: major radius < 0) and regions whose face
-//     fails to build or check are kept as their triangles (one planar face
-//     per triangle: "faceted"), named in the warnings with the reason;
+//     fails to build or check (a boundary edge of zero length included: two
+//     of its vertices projected onto one point) are kept as their triangles
+//     (one planar face per triangle: "faceted"; slivers with a height below
+//     1e-3 of `curve_tolerance` left out and counted), named in the warnings
+//     with the reason;
 //   - edges are shared between faces by construction; only the faces left
 //     with a free edge (a seam ShapeFix_Face split, the mesh's border) are
 //     sewn, with their neighbours as context, and the sewing's replacements
 //     applied to the rest (src/brep/sew.cpp); the faces form shells (their
 //     edge-connected components), a solid per closed shell
 //     (BRepBuilderAPI_MakeSolid + ShapeFix_Solid) when the mesh is closed;
-//     BRepCheck_Analyzer decides "valid";
+//     BRepCheck_Analyzer decides "valid"; when it fails, the regions whose
+//     faces (or their wires or edges) fail in the assembled shape are
+//     faceted and the construction goes on, up to 3 passes
+//     (src/brep/repair.cpp): a face that checked alone can fail there, its
+//     edges healed by neighbours built after it or remade by sewing;
 //   - a fallback round (regions faceted because their face failed, or
 //     because their edges stay free after sewing) rebuilds only what it
 //     touches: the newly faceted regions' boundary vertices (projected again
 //     onto their remaining analytic neighbours), the chains through a moved
 //     vertex or beside those regions, the faces on them, and any kept
-//     neighbour face that no longer checks; the round-trip labelling asks one
-//     classifier per face (BRepTopAdaptor_FClass2d), made once;
+//     neighbour face that no longer checks; the B-spline guard's passes and
+//     the repair passes go on from the same construction the same way (a
+//     label may also get its face back);
+//   - the round trip labels each triangle by the face its centroid lies on:
+//     its own region's face when the centroid is on it within
+//     `curve_tolerance`, else the nearest face containing it (a periodic
+//     surface's (u, v) taken a period over where the loops run);
 //   - in the STEP every face is named (brepFaceName) and coloured by its
 //     region's type (brepFaceColor) through OCCT's XCAF.
 // Same mesh + segmentation + params => byte-identical STEP and JSON.

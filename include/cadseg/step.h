@@ -167,4 +167,39 @@ std::string encodeGtJson(const TessellateResult& r);
 // atomically; when one fails, the ones already written are removed.
 void writeTessellation(const TessellateResult& r, const std::string& prefix);
 
+// How far one STEP part's surface strays from another's (`cadseg brep
+// --compare-step`: the rebuilt B-rep against its source). Points on
+// from_path's faces (the nodes of its OCCT mesh) against to_path's faces
+// (their fine OCCT mesh, within its deflection of them): the distance from
+// each point to the nearest triangle of that mesh. Both in the units OCCT
+// reads them in. Throws cadseg::Error when a file cannot be read.
+struct StepDistanceParams {
+  // Meshes, as fractions of to_path's bounding-box diagonal (> 0): the
+  // points' mesh (default 2e-4, angle 0.2 rad) and the reference mesh
+  // (default 2e-5, angle 0.1 rad, as transferStep's reference).
+  double point_deflection = 2e-4;
+  double point_angle = 0.2;
+  double reference_deflection = 2e-5;
+  double reference_angle = 0.1;
+  // Points farther than this fraction of the diagonal count as far and
+  // enter max as this distance (> 0, default 0.01).
+  double reach = 0.01;
+};
+struct StepDistance {
+  uint64_t points = 0, far = 0;
+  double max = 0, mean = 0, p99 = 0;  // model units
+  double reference_deflection = 0;     // absolute: the bound on the reference mesh's own error
+};
+StepDistance stepDistance(const std::string& from_path, const std::string& to_path,
+                          const StepDistanceParams& params = {});
+// Both against one reference mesh of source_path: part_path's faces (as
+// stepDistance) and a mesh's surface, sampled at its vertices, edge
+// midpoints and centroids (its own chordal deviation from the source, which
+// OCCT's mesher does not hold to its nominal deflection everywhere).
+struct SourceComparison {
+  StepDistance part, mesh;
+};
+SourceComparison compareToSource(const std::string& part_path, const Mesh& mesh, const std::string& source_path,
+                                 const StepDistanceParams& params = {});
+
 }  // namespace cadseg

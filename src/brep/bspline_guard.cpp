@@ -4,9 +4,12 @@
 // B-spline try that failed, can cost an analytic neighbour its face, where
 // without it the neighbour's edges were polylines or untouched. So when an
 // analytic region beside a B-spline label was faceted, that label gets no
-// B-spline face and the construction is made again (each pass drops at
-// least one label, so this ends); and when the result is not valid while
-// the B-rep without any B-spline face is, that one is kept.
+// B-spline face and the construction goes on without it (each pass drops
+// at least one label, so this ends; a pass rebuilds only the faces the drops
+// touch). A face that fails in the assembled B-rep has its region faceted
+// (labelsOfInvalidFaces, src/brep/repair.cpp) and the construction goes on.
+// When the result is not valid while the B-rep without any B-spline face is,
+// that one is kept.
 #include <BRepCheck_Analyzer.hxx>
 
 #include "brep/internal.h"
@@ -46,12 +49,13 @@ bool anyBspline(const Round& r, const std::vector<uint8_t>& faceted) {
 }
 
 TopoDS_Shape guarded(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
-                     std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face) {
+                     std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face,
+                     Construction* build) {
   std::vector<uint8_t> faceted0 = *faceted;
   const std::vector<std::string> warnings0 = *warnings;
   std::vector<std::string> dropped;
-  for (;;) {
-    const TopoDS_Shape shape = construct(ctx, seg, faceted, round, warnings, label_of_face);
+  for (;;) {  // each pass goes on from the last: it rebuilds what the drops touch
+    const TopoDS_Shape shape = construct(ctx, seg, faceted, round, warnings, label_of_face, build);
     const std::vector<uint32_t> drop = bsplinesBesideFailures(ctx, *faceted, faceted0, *round);
     if (drop.empty()) {
       warnings->insert(warnings->end(), dropped.begin(), dropped.end());
@@ -59,6 +63,7 @@ TopoDS_Shape guarded(const Context& ctx, const Segmentation& seg, std::vector<ui
     }
     for (uint32_t k : drop) {
       (*ctx.no_bspline)[k] = 1;
+      build->redo(k);
       if (!isFreeform(ctx, k)) continue;  // an analytic one fails (or not) on its own again, and says why
       faceted0[k] = 1;
       dropped.push_back("region " + std::to_string(k) +
@@ -70,6 +75,9 @@ TopoDS_Shape guarded(const Context& ctx, const Segmentation& seg, std::vector<ui
   }
 }
 
+// Passes of faceting the regions whose faces fail in the assembled B-rep.
+constexpr int kRepairPasses = 3;
+
 }  // namespace
 
 TopoDS_Shape constructBsplines(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
@@ -77,8 +85,24 @@ TopoDS_Shape constructBsplines(const Context& ctx, const Segmentation& seg, std:
                                bool* valid) {
   const std::vector<uint8_t> faceted0 = *faceted, no0 = *ctx.no_bspline;
   const std::vector<std::string> warnings0 = *warnings;
-  const TopoDS_Shape shape = guarded(ctx, seg, faceted, round, warnings, label_of_face);
-  *valid = BRepCheck_Analyzer(shape).IsValid();
+  Construction build(ctx);
+  TopoDS_Shape shape = guarded(ctx, seg, faceted, round, warnings, label_of_face, &build);
+  // A face that checked when it was built can fail in the assembled B-rep
+  // (its edges healed by the neighbours built after it, or sewn): its
+  // region is faceted and the construction goes on, while that helps.
+  for (int pass = 0;; ++pass) {
+    const BRepCheck_Analyzer check(shape);
+    *valid = check.IsValid();
+    if (*valid || pass == kRepairPasses) break;
+    const std::vector<uint32_t> bad = labelsOfInvalidFaces(shape, check, *label_of_face, *round, *faceted);
+    if (bad.empty()) break;
+    for (uint32_t l : bad) {
+      (*faceted)[l] = 1;
+      warnings->push_back("region " + std::to_string(l) + " (" + toString(seg.regions[l].type) +
+                          ") kept faceted: its face fails BRepCheck in the assembled B-rep");
+    }
+    shape = guarded(ctx, seg, faceted, round, warnings, label_of_face, &build);
+  }
   if (*valid || !anyBspline(*round, *faceted)) return shape;
   // Not valid: the construction with no B-spline face, kept if valid.
   std::vector<uint8_t> faceted1 = faceted0;

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "brep/internal.h"
@@ -86,10 +87,12 @@ void facet(int32_t l, const Segmentation& seg, const std::string& why, std::vect
 // Rounds until every analytic face builds and, on a closed mesh, every shell
 // closes; each round facets at least one more region, so this ends.
 TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
-                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face) {
-  Construction build(ctx);
+                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face,
+                       Construction* build) {
+  std::optional<Construction> own;
+  if (!build) build = &own.emplace(ctx);
   for (;;) {
-    *round = build.update(*faceted);
+    *round = build->update(*faceted);
     for (size_t i = 0; i < round->failed.size(); ++i) facet(round->failed[i], seg, round->why[i], faceted, warnings);
     if (!round->failed.empty()) continue;
     size_t open = 0;

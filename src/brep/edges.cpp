@@ -93,6 +93,10 @@ void EdgeBuilder::forget(uint32_t v) {
   segs_at_.erase(it);
 }
 
+void EdgeBuilder::drop(uint32_t a, uint32_t b) {
+  segs_.erase((uint64_t(std::min(a, b)) << 32) | std::max(a, b));  // segs_at_ keeps the key: a no-op there
+}
+
 bool EdgeBuilder::curveEdge(const Chain& ch, TopoDS_Edge* e) {
   std::vector<Vec3> p;
   for (uint32_t v : ch.verts) p.push_back(pos_[v]);

@@ -17,11 +17,13 @@
 #include <gp_Torus.hxx>
 #include <ShapeFix_Face.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Wire.hxx>
 #include <gp_Ax3.hxx>
 #include <gp_Pln.hxx>
 
+#include <algorithm>
 #include <cmath>
 
 #include "brep/internal.h"
@@ -31,6 +33,15 @@ namespace {
 
 gp_Pnt pnt(const Vec3& v) { return gp_Pnt(v.x, v.y, v.z); }
 gp_Dir dir(const Vec3& v) { return gp_Dir(v.x, v.y, v.z); }
+
+// OCCT keeps no pcurves on planes: every BRep_Tool::CurveOnSurface call
+// (ShapeFix, BRepCheck, the STEP writer, UV bounds) projects the edge's
+// curve onto the plane again, which was a third of `cadseg brep`'s time.
+// Stored once here, they are the same curves, looked up.
+void storePlanePCurves(const TopoDS_Face& f) {
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
+    BRepLib::BuildPCurveForEdgeOnPlane(TopoDS::Edge(ex.Current()), f);
+}
 
 }  // namespace
 
@@ -128,19 +139,28 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
   try {
     TopoDS_Face f;
     if (loops.empty()) {
-      // A whole sphere or torus: the surface's natural bounds.
-      const bool sphere = !Handle(Geom_SphericalSurface)::DownCast(surf).IsNull();
-      if (!surf->IsUPeriodic() || !(surf->IsVClosed() || sphere)) {
+      // A whole sphere or torus: the surface's natural bounds (a torus's, not
+      // of the v window makeSurface trims it to for bounded faces).
+      Handle(Geom_Surface) whole = surf;
+      if (const auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(surf)) whole = t->BasisSurface();
+      const bool sphere = !Handle(Geom_SphericalSurface)::DownCast(whole).IsNull();
+      if (!whole->IsUPeriodic() || !(whole->IsVClosed() || sphere)) {
         *why = "no boundary loop on an open surface";
         return {};
       }
-      BRepBuilderAPI_MakeFace mf(surf, tol);
+      BRepBuilderAPI_MakeFace mf(whole, tol);
       if (!mf.IsDone()) {
         *why = "natural-bounds face failed";
         return {};
       }
       f = mf.Face();
     } else {
+      for (const auto& loop : loops)
+        for (const TopoDS_Edge& e : loop)
+          if (e.IsNull()) {  // two boundary vertices projected onto one point: no edge between them
+            *why = "a boundary edge is degenerate (two of its vertices projected onto one point)";
+            return {};
+          }
       BRep_Builder b;
       b.MakeFace(f, surf, tol);
       for (const auto& loop : loops) {
@@ -150,11 +170,18 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
         w.Closed(true);
         b.Add(f, flip ? TopoDS::Wire(w.Reversed()) : w);
       }
+      const bool plane = !Handle(Geom_Plane)::DownCast(surf).IsNull();
+      if (plane) storePlanePCurves(f);
       ShapeFix_Face fix(f);
       fix.SetPrecision(tol);
       fix.SetMaxTolerance(100 * tol);
+      // OCCT 7.6 dereferences the null reshape context in this fix (a cone
+      // face with one loop around its axis): it crashed on occt__as1_motor.
+      // Off, such a face is checked like any other and faceted if invalid.
+      fix.FixPeriodicDegeneratedMode() = 0;
       fix.Perform();
       f = fix.Face();
+      if (plane) storePlanePCurves(f);  // edges ShapeFix made
       // Edge tolerances up to the curves' real distance from the surface.
       BRepLib::SameParameter(f, tol, Standard_True);
       BRepLib::UpdateTolerances(f, Standard_True);
@@ -172,14 +199,19 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
 }
 
 std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32_t>& faces,
-                                      const std::vector<Vec3>& pos, EdgeBuilder& eb, size_t* skipped) {
+                                      const std::vector<Vec3>& pos, double tol, EdgeBuilder& eb, size_t* skipped) {
   std::vector<TopoDS_Face> out;
   BRep_Builder b;
   for (uint32_t f : faces) {
     const Tri& t = mesh.triangles[f];
     const Vec3 n = cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
+    const double longest =
+        std::sqrt(std::max({norm2(pos[t[1]] - pos[t[0]]), norm2(pos[t[2]] - pos[t[1]]), norm2(pos[t[0]] - pos[t[2]])}));
+    // A sliver (height below 1e-3 of the tolerance: exporters write some of
+    // area 1e-14) is no face OCCT accepts (its wire self-intersects).
+    const bool sliver = !(norm(n) > 1e-3 * tol * longest);
     const TopoDS_Edge e0 = eb.segment(t[0], t[1]), e1 = eb.segment(t[1], t[2]), e2 = eb.segment(t[2], t[0]);
-    if (norm2(n) == 0 || e0.IsNull() || e1.IsNull() || e2.IsNull()) {
+    if (sliver || e0.IsNull() || e1.IsNull() || e2.IsNull()) {
       ++*skipped;
       continue;
     }
@@ -190,7 +222,10 @@ std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32
     b.Add(w, e2);
     w.Closed(true);
     BRepBuilderAPI_MakeFace mf(gp_Pln(pnt(pos[t[0]]), dir(normalized(n))), w, true);
-    if (mf.IsDone()) out.push_back(mf.Face());
+    if (mf.IsDone()) {
+      storePlanePCurves(mf.Face());
+      out.push_back(mf.Face());
+    }
     else ++*skipped;
   }
   return out;

@@ -1,5 +1,6 @@
 // Internals of the B-rep export (beyond the paper), shared by src/brep/*.cpp.
 #pragma once
+#include <BRepCheck_Analyzer.hxx>
 #include <Geom_Surface.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
@@ -76,6 +77,8 @@ class EdgeBuilder {
   // Drops the vertex v and the segments at it (v has moved: they are made
   // again, at its new position, when next asked for).
   void forget(uint32_t v);
+  // Drops the segment a - b (no face uses it any more).
+  void drop(uint32_t a, uint32_t b);
   // Segments made and not forgotten (the polyline edge count).
   size_t segments() const { return segs_.size(); }
   EdgeCounts counts;
@@ -115,10 +118,10 @@ struct FreeformFit {
   std::string why;
 };
 FreeformFit fitFreeform(const Mesh& mesh, const std::vector<uint32_t>& faces, double tol);
-// One planar face per triangle (vertices from eb). Degenerate triangles are
-// skipped and counted in *skipped.
+// One planar face per triangle (vertices from eb). Degenerate triangles (a
+// height below 1e-3 of tol) are skipped and counted in *skipped.
 std::vector<TopoDS_Face> facetedFaces(const Mesh& mesh, const std::vector<uint32_t>& faces,
-                                      const std::vector<Vec3>& pos, EdgeBuilder& eb, size_t* skipped);
+                                      const std::vector<Vec3>& pos, double tol, EdgeBuilder& eb, size_t* skipped);
 
 // The construction rounds (src/brep/rounds.cpp). Labels: region ids, then
 // the unassigned label.
@@ -149,14 +152,17 @@ struct Round {
   EdgeCounts counts;
   size_t skipped = 0;                    // degenerate triangles left out of faceted faces
 };
-// Builds the round for a faceted set that only grows between calls: the
-// first call builds everything; later ones re-project the boundary vertices
-// of the newly faceted labels and rebuild only the chains through a moved
-// vertex or beside a newly faceted label and the labels using them.
+// Builds the round for a faceted set: the first call builds everything;
+// later ones re-project the boundary vertices of the labels whose faceted
+// flag changed (either way) or that were redone, and rebuild only the chains
+// through a moved vertex or beside such a label and the labels using them.
 class Construction {
  public:
   explicit Construction(const Context& c);
   const Round& update(const std::vector<uint8_t>& faceted);
+  // Label l is made again at the next update on its own surface (not a
+  // B-spline fallback), as in a fresh construction.
+  void redo(uint32_t l);
 
  private:
   void project(uint32_t v, const std::vector<uint8_t>& faceted, std::vector<uint32_t>* moved);
@@ -174,12 +180,16 @@ class Construction {
   std::vector<size_t> skipped_;
   std::vector<std::vector<TopoDS_Face>> faceted_faces_;
   std::vector<const Primitive*> prims_;
+  std::vector<uint32_t> redo_;
 };
 
 // The rounds until every face builds and, on a closed mesh, every shell
 // closes (src/brep/build.cpp).
+// build: a construction to go on from (its last faceted set need not be a
+// subset of *faceted); null: a fresh one.
 TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
-                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face);
+                       std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face,
+                       Construction* build = nullptr);
 // construct() made again until no analytic face failed beside a B-spline
 // face or try (src/brep/bspline_guard.cpp), so B-spline faces never cost a
 // neighbour its face; and, when the B-rep is then not valid while the one
@@ -187,6 +197,13 @@ TopoDS_Shape construct(const Context& ctx, const Segmentation& seg, std::vector<
 TopoDS_Shape constructBsplines(const Context& ctx, const Segmentation& seg, std::vector<uint8_t>* faceted, Round* round,
                                std::vector<std::string>* warnings, TopTools_DataMapOfShapeInteger* label_of_face,
                                bool* valid);
+
+// Labels (not faceted) of the faces of shape that fail check (an error of
+// their own, or of a wire or edge in their context); a face remade by
+// sewing or healing is known by its surface (src/brep/repair.cpp).
+std::vector<uint32_t> labelsOfInvalidFaces(const TopoDS_Shape& shape, const BRepCheck_Analyzer& check,
+                                           const TopTools_DataMapOfShapeInteger& label_of_face, const Round& round,
+                                           const std::vector<uint8_t>& faceted);
 
 // Round trip (src/brep/labels.cpp): per triangle, the label of the B-rep
 // face its centroid lies on, among the labels of its corners (a faceted

@@ -1,6 +1,7 @@
 // B-rep export, beyond the paper: the round-trip labelling — each input
 // triangle gets the B-rep face its centroid lies on (projected onto the
-// face's surface and classified inside its trimming loops), nearest first.
+// face's surface and classified inside its trimming loops), nearest first,
+// its own region's face on a tie.
 // Each face's loops are sampled once into (u, v) polygons, each edge's
 // pcurve within the tolerance (GCPnts_QuasiUniformDeflection); a centroid
 // is on the face when its (u, v) is inside them (even-odd over all loops)
@@ -12,6 +13,7 @@
 #include <BRepAdaptor_Curve2d.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_QuasiUniformDeflection.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
@@ -39,6 +41,12 @@ class FacePolygons {
   FacePolygons(const TopoDS_Face& face, double tol) : tol_(tol) {
     TopoDS_Face f = face;
     f.Orientation(TopAbs_FORWARD);
+    // Periods of the (untrimmed) surface: a projected (u, v) may come a
+    // period away from where the loops' pcurves run.
+    Handle(Geom_Surface) s = BRep_Tool::Surface(f);
+    while (const auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
+    if (s->IsUPeriodic()) uperiod_ = s->UPeriod();
+    if (s->IsVPeriodic()) vperiod_ = s->VPeriod();
     for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
       const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
       if (BRep_Tool::Degenerated(e)) continue;  // a pole: a point in 3-D, a segment in (u, v)
@@ -63,9 +71,32 @@ class FacePolygons {
       }
   }
 
-  // In: inside the loops (no loops: the whole surface); Near: within tol of one.
+  // In: inside the loops (no loops: the whole surface); Near: within tol of
+  // one. On a periodic surface, p or its images a period away.
   Where locate(const UV& p) const {
     if (seg_.empty()) return Where::In;
+    Where best = Where::Out;
+    for (double u : images(p.u, uperiod_, lo_.u, hi_.u))
+      for (double v : images(p.v, vperiod_, lo_.v, hi_.v)) {
+        const Where w = locateOnce({u, v});
+        if (w == Where::In) return w;
+        if (w == Where::Near) best = w;
+      }
+    return best;
+  }
+
+ private:
+  // x and its images x + k * period within [lo - tol, hi + tol] (x alone
+  // when not periodic).
+  std::vector<double> images(double x, double period, double lo, double hi) const {
+    if (!(period > 0)) return {x};
+    std::vector<double> out;
+    for (double y = x + std::ceil((lo - tol_ - x) / period) * period; y <= hi + tol_; y += period) out.push_back(y);
+    if (out.empty()) out.push_back(x);
+    return out;
+  }
+
+  Where locateOnce(const UV& p) const {
     if (p.u < lo_.u - tol_ || p.u > hi_.u + tol_ || p.v < lo_.v - tol_ || p.v > hi_.v + tol_) return Where::Out;
     bool inside = false;
     const double t2 = tol_ * tol_;
@@ -82,12 +113,12 @@ class FacePolygons {
     return inside ? Where::In : Where::Out;
   }
 
- private:
   static UV uv(const gp_Pnt2d& q) { return {q.X(), q.Y()}; }
   struct Seg {
     UV a, b;
   };
   double tol_;
+  double uperiod_ = 0, vperiod_ = 0;
   std::vector<Seg> seg_;
   UV lo_{}, hi_{};
 };
@@ -136,8 +167,15 @@ void labelTriangles(const Mesh& mesh, const Topology& topo, const std::vector<To
         if (!region_face[l].IsNull()) cand.push_back(l);
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    // The triangle's own region's face first: when its centroid is on it
+    // within tol, that is the face it lies on, however close another comes
+    // (coincident faces: copies of one body); else, and on a tie, only a
+    // nearer face replaces it.
+    const auto it = std::find(cand.begin(), cand.end(), own);
+    if (it != cand.end()) std::rotate(cand.begin(), it, it + 1);
     double best = std::numeric_limits<double>::infinity();
     for (int32_t l : cand) {
+      if (l != own && (*out)[f] == own && best <= tol) break;
       // A B-spline face's distance: the projection's (below).
       const bool bspline = prim[l].type == SurfaceType::Freeform;
       double d = bspline ? 0 : distanceTo(prim[l], c);

@@ -32,6 +32,14 @@ void sample(const Mesh& m, const std::vector<uint32_t>& faces, Vec3* p, Vec3* n)
   }
 }
 
+// Whether a faceted label other than l has both a and b (it may use the
+// segment a - b).
+bool facetedOther(const Topology& t, uint32_t a, uint32_t b, uint32_t l, const std::vector<uint8_t>& faceted) {
+  for (int32_t k : t.labels_at[a])
+    if (uint32_t(k) != l && faceted[k] && std::binary_search(t.labels_at[b].begin(), t.labels_at[b].end(), k)) return true;
+  return false;
+}
+
 void sortUnique(std::vector<uint32_t>* v) {
   std::sort(v->begin(), v->end());
   v->erase(std::unique(v->begin(), v->end()), v->end());
@@ -79,6 +87,8 @@ void Construction::buildChain(uint32_t i, const std::vector<uint8_t>& faceted) {
   const bool poly = faceted[ch.left] || (ch.right >= 0 && faceted[ch.right]);
   const EdgeCounts before = eb_.counts;
   chain_edges_[i] = eb_.chainEdges(ch, poly);
+  if (!poly && chain_edges_[i].size() == 1)  // a curve: the chain's mesh edges are no polyline any more
+    for (size_t k = 0; k + 1 < ch.verts.size(); ++k) eb_.drop(ch.verts[k], ch.verts[k + 1]);
   chain_kind_[i] = {eb_.counts.line - before.line, eb_.counts.circle - before.circle,
                     eb_.counts.bspline - before.bspline, 0};
 }
@@ -86,11 +96,17 @@ void Construction::buildChain(uint32_t i, const std::vector<uint8_t>& faceted) {
 void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
   round_.region_face[l] = TopoDS_Face();
   round_.faces_per_region[l] = 0;
+  if (!faceted[l] && !faceted_faces_[l].empty())  // given back its face: its triangles' segments go
+    for (uint32_t f : c_.faces_of[l])
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = c_.mesh.triangles[f][k], b = c_.mesh.triangles[f][(k + 1) % 3];
+        if (!facetedOther(c_.topo, a, b, l, faceted)) eb_.drop(a, b);
+      }
   faceted_faces_[l].clear();
   skipped_[l] = 0;
   if (c_.faces_of[l].empty()) return;
   if (faceted[l]) {
-    faceted_faces_[l] = facetedFaces(c_.mesh, c_.faces_of[l], round_.pos, eb_, &skipped_[l]);
+    faceted_faces_[l] = facetedFaces(c_.mesh, c_.faces_of[l], round_.pos, c_.tol, eb_, &skipped_[l]);
     round_.faces_per_region[l] = uint32_t(faceted_faces_[l].size());
     return;
   }
@@ -176,6 +192,21 @@ void Construction::recheckNeighbours(std::vector<uint32_t> rebuilt, const std::v
   }
 }
 
+void Construction::redo(uint32_t l) {
+  // Back to its own surface: the B-spline fallback face it may have got,
+  // and the try, are forgotten (a fresh build with no_bspline set).
+  if (surf_made_[l] && !surf_[l].IsNull()) {
+    BRep_Builder b;  // its pcurves on the surface it leaves
+    for (uint32_t i : chains_of_[l])
+      for (const TopoDS_Edge& e : chain_edges_[i])
+        if (!e.IsNull()) b.UpdateEdge(e, Handle(Geom2d_Curve)(), surf_[l], TopLoc_Location(), BRep_Tool::Tolerance(e));
+  }
+  surf_made_[l] = 0;
+  tried_bspline_[l] = 0;
+  round_.bspline[l] = FreeformFit{};
+  redo_.push_back(l);
+}
+
 const Round& Construction::update(const std::vector<uint8_t>& faceted) {
   const size_t nl = c_.faces_of.size();
   round_.failed.clear();
@@ -190,10 +221,17 @@ const Round& Construction::update(const std::vector<uint8_t>& faceted) {
     for (uint32_t i = 0; i < c_.topo.chains.size(); ++i) chains.push_back(i);
     for (uint32_t l = 0; l < nl; ++l) labels.push_back(l);
   } else {
-    std::vector<uint32_t> fresh, touched, moved;
+    // Labels newly faceted, given back their face (faceted no more), or
+    // sent back to their own surface by redo().
+    std::vector<uint32_t> changed = std::move(redo_), touched, moved;
+    redo_.clear();
     for (uint32_t l = 0; l < nl; ++l)
-      if (faceted[l] && !prev_[l]) fresh.push_back(l);
-    for (uint32_t l : fresh) {
+      if (faceted[l] != prev_[l]) {
+        changed.push_back(l);
+        if (!faceted[l]) tried_bspline_[l] = 0;  // as on a first build
+      }
+    sortUnique(&changed);
+    for (uint32_t l : changed) {
       labels.push_back(l);
       chains.insert(chains.end(), chains_of_[l].begin(), chains_of_[l].end());
       for (uint32_t f : c_.faces_of[l])

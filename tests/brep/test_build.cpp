@@ -11,8 +11,11 @@
 #include "cadseg/brep.h"
 #include "cadseg/error.h"
 #include "cadseg/eval.h"
+#include "cadseg/io.h"
+#include "cadseg/weld.h"
 #include "cadseg/pipeline.h"
 #include "cadseg/synth.h"
+#include "test_util.h"
 
 using namespace cadseg;
 
@@ -60,6 +63,19 @@ Scores roundTrip(const Built& b, const std::vector<int32_t>& labels) {
   return score(gt, gt_t, pred, pred_t, scorerAreas(b.fx.mesh));
 }
 
+// buildBrep on a shared mesh (read and welded as the CLI does), segmented
+// with default parameters.
+BrepResult buildShared(const std::string& relative) {
+  const Mesh mesh = weld(readMesh(test::dataDir() + "/" + relative).mesh).mesh;
+  return buildBrep(mesh, segment(mesh));
+}
+
+size_t warningsWith(const BrepResult& r, const std::string& text) {
+  size_t n = 0;
+  for (const std::string& w : r.warnings) n += w.find(text) != std::string::npos;
+  return n;
+}
+
 }  // namespace
 
 TEST(BrepBuild, BoxIsAValidSolidOfSixPlanesWithTheExactVolume) {
@@ -99,6 +115,19 @@ TEST(BrepBuild, SphereIsOneNaturalBoundsFace) {
   EXPECT_NEAR(b.r.brep_volume, exact, exact * 1e-3);
 }
 
+// A whole torus (no boundary loop): one face on the torus's natural bounds,
+// not on the v window a bounded torus face is trimmed to (it was faceted).
+TEST(BrepBuild, TorusIsOneNaturalBoundsFace) {
+  const Built b = build(torus(30, 10));
+  ASSERT_EQ(b.seg.regions.size(), 1u);
+  EXPECT_TRUE(b.r.valid);
+  EXPECT_EQ(b.r.solids, 1u);
+  EXPECT_EQ(b.r.faces, 1u);
+  EXPECT_EQ(b.r.faceted_regions, 0u);
+  const double exact = 2 * M_PI * M_PI * 30 * 10 * 10;
+  EXPECT_NEAR(b.r.brep_volume, exact, exact * 1e-3);
+}
+
 TEST(BrepBuild, SteppedShaftIsAValidSolid) {
   const Built b = build(steppedShaft());
   expectValidSolid(b);
@@ -135,4 +164,67 @@ TEST(BrepBuild, MismatchedSegmentationIsAnError) {
   Segmentation seg = segment(fx.mesh);
   seg.region_of_face.pop_back();
   EXPECT_THROW(buildBrep(fx.mesh, seg), Error);
+}
+
+// synth/s44: boundary vertices of a few regions project onto one point, so a
+// chain has a zero-length segment with no edge. Such a face is faceted with
+// that reason (it crashed OCCT's wire builder before), and the B-rep stays a
+// valid solid.
+TEST(BrepBuild, DegenerateBoundaryEdgeFacetsTheFaceInsteadOfCrashing) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const BrepResult r = buildShared("synth/s44.stl");
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.solids, 1u);
+  EXPECT_GE(warningsWith(r, "a boundary edge is degenerate"), 1u);
+}
+
+// real/occt__as1_motor: a cone face whose one loop runs around its axis sent
+// OCCT 7.6's ShapeFix_Face into its periodic-degenerated fix, which crashed
+// on the null reshape context. The B-rep is now built (an open mesh: shells).
+TEST(BrepBuild, ConeLoopAroundTheAxisIsBuiltWithoutCrashing) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const BrepResult r = buildShared("real/occt__as1_motor.stl");
+  EXPECT_GT(r.shells, 0u);
+  size_t faces = 0;
+  for (const BrepFaceReport& f : r.regions) faces += f.brep_faces;
+  EXPECT_EQ(faces, r.faces);
+  EXPECT_LT(r.faceted_regions, r.regions.size() / 10);
+}
+
+// real/ps2_portable__PS2_Heatsink_REF3000: two plane faces check when built
+// but fail in the assembled solid (edges healed by later neighbours, faces
+// remade by sewing); their regions are faceted and the solid is valid.
+TEST(BrepBuild, FacesFailingInTheAssembledBRepAreFacetedUntilItIsValid) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const BrepResult r = buildShared("real/ps2_portable__PS2_Heatsink_REF3000.stl");
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.solids, 1u);
+  EXPECT_GE(warningsWith(r, "fails BRepCheck in the assembled B-rep"), 1u);
+  EXPECT_LE(r.faceted_regions, 5u);
+}
+
+// The round trip on fixtures whose regions are exact: every triangle lies
+// on its own region's face.
+TEST(BrepBuild, RoundTripGivesEachTriangleItsOwnRegionOnExactFixtures) {
+  for (const char* name : {"cylinder256", "stepped_shaft", "capsule", "cone", "torus", "filleted_block"}) {
+    const Built b = build(makeFixture(name));
+    size_t other = 0;
+    for (size_t f = 0; f < b.r.face_of_triangle.size(); ++f) other += b.r.face_of_triangle[f] != b.seg.region_of_face[f];
+    EXPECT_EQ(other, 0u) << name;
+  }
+}
+
+// synth/s21's tori and so_arm100's cylinders: a centroid's (u, v) can come a
+// period away from where the face's pcurves run; it was counted outside its
+// own face (228 of 996 and 588 of 6,690 triangles relabelled).
+TEST(BrepBuild, RoundTripFindsPeriodicFacesAPeriodAway) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  for (const char* rel : {"synth/s21.stl", "real/so_arm100__Upper_arm_SO101.stl"}) {
+    const Mesh mesh = weld(readMesh(test::dataDir() + "/" + rel).mesh).mesh;
+    const Segmentation seg = segment(mesh);
+    const BrepResult r = buildBrep(mesh, seg);
+    size_t other = 0;
+    for (size_t f = 0; f < mesh.numFaces(); ++f) other += r.face_of_triangle[f] != seg.region_of_face[f];
+    EXPECT_EQ(other, 0u) << rel;
+  }
 }

@@ -170,9 +170,11 @@ TEST(BrepSnap, CoaxialCylindersShareOneAxis) {
 }
 
 TEST(BrepSnap, ASnappedBrepIsNeverLessValidThanTheFittedOne) {
-  // synth/s39: the snapped surfaces (31 snaps) give a B-rep that
-  // BRepCheck_Analyzer rejects; the fitted ones a valid solid. The snaps go,
-  // with a warning, and the result is the valid one.
+  // synth/s39: one of its 30 snaps leaves a face that fails in the assembled
+  // solid. That region is faceted, so its snap is undone and the face made
+  // again on its fitted surface: the snapped B-rep is a valid solid with the
+  // fitted one's faces, and the other snaps stay. (Before the assembled
+  // B-rep was checked face by face, all 30 snaps were dropped here.)
   if (!test::haveData()) GTEST_SKIP() << "no shared data";
   const Mesh mesh = weld(readMesh(test::dataDir() + "/synth/s39.stl").mesh).mesh;
   const Segmentation seg = segment(mesh);
@@ -182,8 +184,7 @@ TEST(BrepSnap, ASnappedBrepIsNeverLessValidThanTheFittedOne) {
   EXPECT_TRUE(on.valid);
   EXPECT_EQ(on.solids, off.solids);
   EXPECT_EQ(on.faceted_regions, off.faceted_regions);
-  bool warned = false;
-  for (const std::string& w : on.warnings) warned |= w.find("snap(s) dropped") != std::string::npos;
-  EXPECT_TRUE(warned);
-  EXPECT_TRUE(on.snaps.empty());
+  EXPECT_GE(on.snaps.size(), 20u);
+  EXPECT_LT(on.snaps.size(), 30u);
+  for (const BrepSnap& s : on.snaps) EXPECT_FALSE(on.regions[size_t(s.region)].faceted) << s.region;
 }
