@@ -34,7 +34,9 @@
 //   - regions with no such surface (not a height field, no fit within the
 //     tolerance, a lemon torus: major radius < 0) and regions whose face
 //     fails to build or check (a boundary edge of zero length included: two
-//     of its vertices projected onto one point) are kept as their triangles
+//     of its vertices projected onto one point; or a face whose area is
+//     above 1.25 or below 0.8 times its triangles': it bounds another part
+//     of its surface) are kept as their triangles
 //     (one planar face per triangle: "faceted"; slivers with a height below
 //     1e-3 of `curve_tolerance` left out and counted), named in the warnings
 //     with the reason;

@@ -3,8 +3,10 @@
 // triangle).
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
+#include <GProp_GProps.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_ConicalSurface.hxx>
@@ -25,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "brep/internal.h"
 
@@ -38,6 +41,12 @@ gp_Dir dir(const Vec3& v) { return gp_Dir(v.x, v.y, v.z); }
 // (ShapeFix, BRepCheck, the STEP writer, UV bounds) projects the edge's
 // curve onto the plane again, which was a third of `cadseg brep`'s time.
 // Stored once here, they are the same curves, looked up.
+std::string fmtArea(double a) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", a);
+  return buf;
+}
+
 void storePlanePCurves(const TopoDS_Face& f) {
   for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
     BRepLib::BuildPCurveForEdgeOnPlane(TopoDS::Edge(ex.Current()), f);
@@ -135,7 +144,7 @@ std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t reg
 }
 
 TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std::vector<TopoDS_Edge>>& loops,
-                         bool flip, double tol, std::string* why) {
+                         bool flip, double tol, double mesh_area, std::string* why) {
   try {
     TopoDS_Face f;
     if (loops.empty()) {
@@ -190,6 +199,21 @@ TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std
     if (!BRepCheck_Analyzer(f).IsValid()) {
       *why = "face fails BRepCheck after ShapeFix_Face";
       return {};
+    }
+    // A valid face can still bound the wrong part of its surface (on a
+    // torus, the band beside the region's): its area is then far from the
+    // triangles'. Chords are shorter than arcs, so the face may be larger,
+    // by a few percent on coarse strips, never by a quarter; never smaller
+    // than 4/5.
+    if (mesh_area > 0) {
+      GProp_GProps props;
+      BRepGProp::SurfaceProperties(f, props);
+      const double a = props.Mass();
+      if (!(a <= 1.25 * mesh_area + tol * tol && a >= 0.8 * mesh_area - tol * tol)) {
+        *why = "the face's area " + fmtArea(a) + " is not its triangles' " + fmtArea(mesh_area) +
+               " (it bounds another part of its surface)";
+        return {};
+      }
     }
     return f;
   } catch (const Standard_Failure& e) {

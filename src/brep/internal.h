@@ -102,9 +102,11 @@ std::vector<std::vector<TopoDS_Edge>> regionLoops(const Topology& t, int32_t reg
                                                   const std::vector<std::vector<TopoDS_Edge>>& chain_edges);
 // One face on surf bounded by loops (mesh orientation: the region on the
 // left seen from outside); flip: the surface's normal points into the
-// solid. Null face and *why set when it cannot be built or checked.
+// solid. Null face and *why set when it cannot be built or checked, or
+// when its area is off its triangles' (mesh_area > 0) by more than chords
+// explain: above 1.25 or below 0.8 times it.
 TopoDS_Face analyticFace(const Handle(Geom_Surface)& surf, const std::vector<std::vector<TopoDS_Edge>>& loops,
-                         bool flip, double tol, std::string* why);
+                         bool flip, double tol, double mesh_area, std::string* why);
 // Whether the surface's normal at the point nearest p agrees with n.
 bool normalAgrees(const Handle(Geom_Surface)& surf, const Vec3& p, const Vec3& n);
 // A freeform region's B-spline surface (src/brep/bspline.cpp): a bicubic

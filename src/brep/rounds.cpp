@@ -40,6 +40,12 @@ bool facetedOther(const Topology& t, uint32_t a, uint32_t b, uint32_t l, const s
   return false;
 }
 
+double meshArea(const Mesh& m, const std::vector<uint32_t>& faces) {
+  double a = 0;
+  for (uint32_t f : faces) a += 0.5 * norm(cross(m.corner(f, 1) - m.corner(f, 0), m.corner(f, 2) - m.corner(f, 0)));
+  return a;
+}
+
 void sortUnique(std::vector<uint32_t>* v) {
   std::sort(v->begin(), v->end());
   v->erase(std::unique(v->begin(), v->end()), v->end());
@@ -136,7 +142,7 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
   TopoDS_Face f;
   const auto loops = regionLoops(c_.topo, int32_t(l), chains_of_[l], chain_edges_);
   if (!surf_[l].IsNull()) {
-    f = analyticFace(surf_[l], loops, flip_[l], c_.tol, &why);
+    f = analyticFace(surf_[l], loops, flip_[l], c_.tol, meshArea(c_.mesh, c_.faces_of[l]), &why);
     if (f.IsNull() && freeform) why = "B-spline face: " + why;
   }
   if (f.IsNull() && !freeform && !tried_bspline_[l] && !(*c_.no_bspline)[l]) {
@@ -148,7 +154,7 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
     if (!fit.surf.IsNull()) {
       sample(c_.mesh, c_.faces_of[l], &p, &n);
       const bool fl = !normalAgrees(fit.surf, p, n);
-      f = analyticFace(fit.surf, loops, fl, c_.tol, &why2);
+      f = analyticFace(fit.surf, loops, fl, c_.tol, meshArea(c_.mesh, c_.faces_of[l]), &why2);
       if (!f.IsNull()) {
         surf_[l] = fit.surf;
         flip_[l] = fl;

@@ -228,3 +228,15 @@ TEST(BrepBuild, RoundTripFindsPeriodicFacesAPeriodAway) {
     EXPECT_EQ(other, 0u) << rel;
   }
 }
+
+// synth/s24: a fillet torus's face checked valid but bounded the band beside
+// its region (469.5 against the triangles' 346.7), so the solid's volume
+// was 1.3% off its source. The face's area now has to match its triangles'.
+TEST(BrepBuild, AFaceBoundingAnotherPartOfItsSurfaceFails) {
+  if (!test::haveData()) GTEST_SKIP() << "no shared data";
+  const BrepResult r = buildShared("synth/s24.stl");
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.solids, 1u);
+  EXPECT_GE(warningsWith(r, "bounds another part of its surface"), 1u);
+  EXPECT_NEAR(r.brep_volume, r.mesh_volume, 2e-3 * r.mesh_volume);
+}
