@@ -43,10 +43,10 @@ class FacePolygons {
     f.Orientation(TopAbs_FORWARD);
     // Periods of the (untrimmed) surface: a projected (u, v) may come a
     // period away from where the loops' pcurves run.
-    Handle(Geom_Surface) s = BRep_Tool::Surface(f);
-    while (const auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
-    if (s->IsUPeriodic()) uperiod_ = s->UPeriod();
-    if (s->IsVPeriodic()) vperiod_ = s->VPeriod();
+    Handle(Geom_Surface) basis = BRep_Tool::Surface(f);
+    while (const auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(basis)) basis = t->BasisSurface();
+    if (basis->IsUPeriodic()) uperiod_ = basis->UPeriod();
+    if (basis->IsVPeriodic()) vperiod_ = basis->VPeriod();
     for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
       const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
       if (BRep_Tool::Degenerated(e)) continue;  // a pole: a point in 3-D, a segment in (u, v)
