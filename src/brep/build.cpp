@@ -200,12 +200,13 @@ void validate(const Mesh& mesh, const Segmentation& seg, const BrepParams& p) {
 // or their shift for a faceted one); adds to res's totals.
 BrepFaceReport regionReport(const Mesh& mesh, const Segmentation& seg, const std::vector<std::vector<uint32_t>>& faces_of,
                             const std::vector<Primitive>& prim, const std::vector<uint8_t>& faceted, const brep::Round& round,
-                            size_t l, BrepResult* res, double* dev_sum, size_t* dev_n) {
+                            size_t l, double area, BrepResult* res, double* dev_sum, size_t* dev_n) {
   const size_t nr = seg.regions.size();
   BrepFaceReport fr;
   fr.region = l < nr ? int32_t(l) : -1;
   fr.type = l < nr ? seg.regions[l].type : SurfaceType::Freeform;
   fr.faceted = faceted[l];
+  fr.area = area;
   fr.brep_faces = round.faces_per_region[l];
   fr.surface = faceted[l] ? Primitive{} : prim[l];
   const brep::FreeformFit& bs = round.bspline[l];
@@ -216,10 +217,7 @@ BrepFaceReport regionReport(const Mesh& mesh, const Segmentation& seg, const std
     res->bspline_faces++;
   }
   std::set<uint32_t> verts;
-  for (uint32_t f : faces_of[l]) {
-    verts.insert(mesh.triangles[f].begin(), mesh.triangles[f].end());
-    fr.area += 0.5 * norm(cross(mesh.corner(f, 1) - mesh.corner(f, 0), mesh.corner(f, 2) - mesh.corner(f, 0)));
-  }
+  for (uint32_t f : faces_of[l]) verts.insert(mesh.triangles[f].begin(), mesh.triangles[f].end());
   for (uint32_t v : verts) {
     // A B-spline face: its fit's largest vertex distance (and mean).
     const double d = faceted[l]   ? norm(round.pos[v] - mesh.positions[v])
@@ -256,6 +254,9 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   const size_t nl = size_t(nr) + 1;
   std::vector<std::vector<uint32_t>> faces_of(nl);
   for (uint32_t f = 0; f < mesh.numFaces(); ++f) faces_of[topo.label[f]].push_back(f);
+  std::vector<double> area_of(nl, 0.0);
+  for (size_t l = 0; l < nl; ++l)
+    for (uint32_t f : faces_of[l]) area_of[l] += faceArea(mesh, f);
   std::vector<Primitive> prim(nl);
   std::vector<uint8_t> faceted(nl, 1);
   std::vector<uint8_t> freeform(nl, 0);
@@ -279,7 +280,7 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
     else res.warnings.push_back("region " + std::to_string(r) + " (freeform) kept faceted: " + fits[r].why);
   }
   std::vector<uint8_t> no_bspline(nl, 0);
-  const brep::Context ctx{mesh, topo, faces_of, prim, params, res.curve_tolerance, fits, &no_bspline};
+  const brep::Context ctx{mesh, topo, faces_of, area_of, prim, params, res.curve_tolerance, fits, &no_bspline};
   brep::Round round;
   res.closed = topo.closed;
   if (!topo.closed)
@@ -308,7 +309,7 @@ BrepResult buildBrep(const Mesh& mesh, const Segmentation& seg, const BrepParams
   size_t dev_n = 0;
   for (size_t l = 0; l < nl; ++l) {
     if (l == size_t(nr) && faces_of[l].empty()) break;
-    res.regions.push_back(regionReport(mesh, seg, faces_of, prim, faceted, round, l, &res, &dev_sum, &dev_n));
+    res.regions.push_back(regionReport(mesh, seg, faces_of, prim, faceted, round, l, area_of[l], &res, &dev_sum, &dev_n));
   }
   res.mesh_to_brep_mean = dev_n ? dev_sum / double(dev_n) : 0;
   if (params.label_triangles) brep::labelTriangles(mesh, topo, round.region_face, prim, res.curve_tolerance, &res.face_of_triangle);

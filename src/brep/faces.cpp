@@ -37,16 +37,16 @@ namespace {
 gp_Pnt pnt(const Vec3& v) { return gp_Pnt(v.x, v.y, v.z); }
 gp_Dir dir(const Vec3& v) { return gp_Dir(v.x, v.y, v.z); }
 
-// OCCT keeps no pcurves on planes: every BRep_Tool::CurveOnSurface call
-// (ShapeFix, BRepCheck, the STEP writer, UV bounds) projects the edge's
-// curve onto the plane again, which was a third of `cadseg brep`'s time.
-// Stored once here, they are the same curves, looked up.
 std::string fmtArea(double a) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", a);
   return buf;
 }
 
+// OCCT keeps no pcurves on planes: every BRep_Tool::CurveOnSurface call
+// (ShapeFix, BRepCheck, the STEP writer, UV bounds) projects the edge's
+// curve onto the plane again, which was a third of `cadseg brep`'s time.
+// Stored once here, they are the same curves, looked up.
 void storePlanePCurves(const TopoDS_Face& f) {
   for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
     BRepLib::BuildPCurveForEdgeOnPlane(TopoDS::Edge(ex.Current()), f);

@@ -131,6 +131,7 @@ struct Context {
   const Mesh& mesh;
   const Topology& topo;
   const std::vector<std::vector<uint32_t>>& faces_of;  // per label
+  const std::vector<double>& area_of;                  // per label: its triangles' area (faceArea summed)
   const std::vector<Primitive>& prim;                  // per label (Freeform when none)
   const BrepParams& params;
   double tol;
@@ -171,6 +172,8 @@ class Construction {
   void buildChain(uint32_t i, const std::vector<uint8_t>& faceted);
   void buildLabel(uint32_t l, const std::vector<uint8_t>& faceted);
   void recheckNeighbours(std::vector<uint32_t> rebuilt, const std::vector<uint8_t>& faceted);
+  // Removes the pcurves on l's surface from the edges of l's chains.
+  void clearPCurves(uint32_t l);
   const Context& c_;
   Round round_;
   EdgeBuilder eb_;

@@ -40,12 +40,6 @@ bool facetedOther(const Topology& t, uint32_t a, uint32_t b, uint32_t l, const s
   return false;
 }
 
-double meshArea(const Mesh& m, const std::vector<uint32_t>& faces) {
-  double a = 0;
-  for (uint32_t f : faces) a += 0.5 * norm(cross(m.corner(f, 1) - m.corner(f, 0), m.corner(f, 2) - m.corner(f, 0)));
-  return a;
-}
-
 void sortUnique(std::vector<uint32_t>* v) {
   std::sort(v->begin(), v->end());
   v->erase(std::unique(v->begin(), v->end()), v->end());
@@ -116,15 +110,10 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
     round_.faces_per_region[l] = uint32_t(faceted_faces_[l].size());
     return;
   }
-  if (surf_made_[l] && !surf_[l].IsNull()) {
-    // A rebuild: the pcurves an earlier face of this label left on the edges
-    // it keeps go, so they are made again in the new face's context (its
-    // seam, its loops), as on a first build.
-    BRep_Builder b;
-    for (uint32_t i : chains_of_[l])
-      for (const TopoDS_Edge& e : chain_edges_[i])
-        b.UpdateEdge(e, Handle(Geom2d_Curve)(), surf_[l], TopLoc_Location(), BRep_Tool::Tolerance(e));
-  }
+  // A rebuild: the pcurves an earlier face of this label left on the edges
+  // it keeps go, so they are made again in the new face's context (its
+  // seam, its loops), as on a first build.
+  if (surf_made_[l]) clearPCurves(l);
   Vec3 p, n;
   if (!surf_made_[l]) {
     sample(c_.mesh, c_.faces_of[l], &p, &n);
@@ -142,7 +131,7 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
   TopoDS_Face f;
   const auto loops = regionLoops(c_.topo, int32_t(l), chains_of_[l], chain_edges_);
   if (!surf_[l].IsNull()) {
-    f = analyticFace(surf_[l], loops, flip_[l], c_.tol, meshArea(c_.mesh, c_.faces_of[l]), &why);
+    f = analyticFace(surf_[l], loops, flip_[l], c_.tol, c_.area_of[l], &why);
     if (f.IsNull() && freeform) why = "B-spline face: " + why;
   }
   if (f.IsNull() && !freeform && !tried_bspline_[l] && !(*c_.no_bspline)[l]) {
@@ -154,7 +143,7 @@ void Construction::buildLabel(uint32_t l, const std::vector<uint8_t>& faceted) {
     if (!fit.surf.IsNull()) {
       sample(c_.mesh, c_.faces_of[l], &p, &n);
       const bool fl = !normalAgrees(fit.surf, p, n);
-      f = analyticFace(fit.surf, loops, fl, c_.tol, meshArea(c_.mesh, c_.faces_of[l]), &why2);
+      f = analyticFace(fit.surf, loops, fl, c_.tol, c_.area_of[l], &why2);
       if (!f.IsNull()) {
         surf_[l] = fit.surf;
         flip_[l] = fl;
@@ -198,15 +187,18 @@ void Construction::recheckNeighbours(std::vector<uint32_t> rebuilt, const std::v
   }
 }
 
+void Construction::clearPCurves(uint32_t l) {
+  if (surf_[l].IsNull()) return;
+  BRep_Builder b;
+  for (uint32_t i : chains_of_[l])
+    for (const TopoDS_Edge& e : chain_edges_[i])  // a degenerate segment has no edge
+      if (!e.IsNull()) b.UpdateEdge(e, Handle(Geom2d_Curve)(), surf_[l], TopLoc_Location(), BRep_Tool::Tolerance(e));
+}
+
 void Construction::redo(uint32_t l) {
   // Back to its own surface: the B-spline fallback face it may have got,
   // and the try, are forgotten (a fresh build with no_bspline set).
-  if (surf_made_[l] && !surf_[l].IsNull()) {
-    BRep_Builder b;  // its pcurves on the surface it leaves
-    for (uint32_t i : chains_of_[l])
-      for (const TopoDS_Edge& e : chain_edges_[i])
-        if (!e.IsNull()) b.UpdateEdge(e, Handle(Geom2d_Curve)(), surf_[l], TopLoc_Location(), BRep_Tool::Tolerance(e));
-  }
+  if (surf_made_[l]) clearPCurves(l);  // its pcurves on the surface it leaves
   surf_made_[l] = 0;
   tried_bspline_[l] = 0;
   round_.bspline[l] = FreeformFit{};

@@ -19,6 +19,7 @@ struct Block {
   int32_t nr = int32_t(seg.regions.size());
   brep::Topology topo = brep::buildTopology(fx.mesh, seg.region_of_face, nr);
   std::vector<std::vector<uint32_t>> faces_of = std::vector<std::vector<uint32_t>>(size_t(nr) + 1);
+  std::vector<double> area_of = std::vector<double>(size_t(nr) + 1, 0.0);
   std::vector<Primitive> prim = std::vector<Primitive>(size_t(nr) + 1);
   std::vector<uint8_t> faceted = std::vector<uint8_t>(size_t(nr) + 1, 1);
   int32_t victim = -1;
@@ -34,7 +35,9 @@ struct Block {
       if (seg.regions[l].type == SurfaceType::Plane && (victim < 0 || faces_of[l].size() > faces_of[victim].size()))
         victim = l;
     }
-    ctx.reset(new brep::Context{fx.mesh, topo, faces_of, prim, params, 1e-4 * bounds(fx.mesh).diagonal(), no_fits,
+    for (size_t l = 0; l < faces_of.size(); ++l)
+      for (uint32_t f : faces_of[l]) area_of[l] += faceArea(fx.mesh, f);
+    ctx.reset(new brep::Context{fx.mesh, topo, faces_of, area_of, prim, params, 1e-4 * bounds(fx.mesh).diagonal(), no_fits,
                                 &no_bspline});
   }
 };
