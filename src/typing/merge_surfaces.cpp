@@ -20,19 +20,22 @@ bool onLargerSurface(const Context& cx, RegionGraph& g, int32_t big, int32_t sma
   const Primitive& ps = g.prim[small];
   if (pb.type == SurfaceType::Freeform || !(ps.type == pb.type || ps.type == SurfaceType::Freeform || curved(pb)))
     return false;
-  const Sample s = sampleFaces(cx.m, cx.fm, g.faces[small]);
+  const std::vector<uint32_t>& faces = g.faces[small];
+  // Only largest distances decide (maxDeviation: no vertex sample to build,
+  // the first vertex off the surface ends the test).
   const double tol = p.merge_factor * tolerance(p, g.size(big));
-  const FitResult e = evaluateFit(pb, s.pts);
+  const double dev = maxDeviation(cx.m, faces, pb, tol);
+  if (dev > tol) return false;
   // A smaller side on its own surface of another type, to CAD precision,
   // that the larger's surface only approximates stays apart (a thin annulus
   // beside the torus fillet it is tangent to). A tiny region (a grid quad
   // is planar on any surface) is not tested.
-  const double exact = exactTolerance(p, s.size);
-  const bool own_exact = ps.type != SurfaceType::Freeform && ps.type != pb.type &&
-                         g.faces[small].size() > p.tiny_region_faces && evaluateFit(ps, s.pts).max_dev <= exact;
-  return e.max_dev <= tol && !(own_exact && e.max_dev > exact) &&
-         !(pb.type == SurfaceType::Plane && !planeNormalsAgree(cx.fm, g.faces[small], pb.axis, p.plane_normal_deg)) &&
-         maxFacetSpan(cx.m, g.faces[small], pb) <= p.max_facet_span_deg;
+  if (ps.type != SurfaceType::Freeform && ps.type != pb.type && faces.size() > p.tiny_region_faces) {
+    const double exact = exactTolerance(p, boxDiagonal(cx.m, faces));
+    if (dev > exact && maxDeviation(cx.m, faces, ps, exact) <= exact) return false;
+  }
+  return !(pb.type == SurfaceType::Plane && !planeNormalsAgree(cx.fm, faces, pb.axis, p.plane_normal_deg)) &&
+         maxFacetSpan(cx.m, faces, pb) <= p.max_facet_span_deg;
 }
 
 // One round over the current boundaries; returns whether anything merged.

@@ -44,6 +44,28 @@ Sample sampleFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint3
   return s;
 }
 
+double maxDeviation(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& prim, double limit) {
+  double dev = 0;
+  for (uint32_t f : faces)
+    for (uint32_t v : m.triangles[f]) {
+      dev = std::max(dev, distanceTo(prim, m.positions[v]));
+      if (dev > limit) return dev;
+    }
+  return dev;
+}
+
+double boxDiagonal(const Mesh& m, const std::vector<uint32_t>& faces) {
+  if (faces.empty()) return 0;
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (uint32_t f : faces)
+    for (uint32_t v : m.triangles[f]) {
+      const Vec3& p = m.positions[v];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  return norm(hi - lo);
+}
+
 size_t deepInteriorVertices(const Mesh& m, const std::vector<uint32_t>& faces) {
   std::vector<std::pair<uint32_t, uint32_t>> edges;
   std::vector<uint32_t> verts;

@@ -61,3 +61,27 @@ TEST(TypingSample, DeepInteriorVerticesOfACylinderSideAreItsMiddleCircles) {
   EXPECT_EQ(deepInteriorVertices(b, all), 8u);
   EXPECT_EQ(deepInteriorVertices(b, {}), 0u);
 }
+
+// The order-free tests' shortcut agrees with the sample: the same largest
+// distance and diagonal, and a stop beyond the limit says "beyond".
+TEST(TypingSample, MaxDeviationAndBoxDiagonalAgreeWithTheSample) {
+  const Fixture fx = cylinder(20, 40, 32, 4);
+  const FaceMetrics fm = faceMetrics(fx.mesh);
+  std::vector<uint32_t> side;
+  for (uint32_t f = 0; f < fx.mesh.numFaces(); ++f)
+    if (fx.segment_prim[fx.segment[f]].type == SurfaceType::Cylinder) side.push_back(f);
+  const Sample smp = sampleFaces(fx.mesh, fm, side);
+  EXPECT_EQ(boxDiagonal(fx.mesh, side), smp.size);
+  EXPECT_EQ(boxDiagonal(fx.mesh, {}), 0.0);
+  // A cylinder of radius 21 on the same axis: every vertex is 1 off it.
+  Primitive off;
+  off.type = SurfaceType::Cylinder;
+  off.point = {0, 0, 0};
+  off.axis = {0, 0, 1};
+  off.radius = 21;
+  const double full = evaluateFit(off, smp.pts).max_dev;
+  EXPECT_NEAR(full, 1.0, 1e-9);
+  EXPECT_EQ(maxDeviation(fx.mesh, side, off, 10.0), full);
+  EXPECT_GT(maxDeviation(fx.mesh, side, off, 0.5), 0.5);
+  EXPECT_EQ(maxDeviation(fx.mesh, {}, off, 0.5), 0.0);
+}
