@@ -29,7 +29,7 @@ class SparseRun {
   void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm);
   std::vector<uint32_t> facesOf(const std::vector<uint32_t>& patches) const;
   Typed typeCurved(const std::vector<uint32_t>& faces, const GaussPlane& g);
-  double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim);
+  double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const;
   bool growGroup(std::vector<uint32_t>& members, const Primitive& prim);
   bool checkGroup(CurvedGroup& g);
   std::optional<std::vector<uint32_t>> onPlane(const GaussPlane& gp, uint32_t index);

@@ -145,20 +145,33 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
 }
 
 // Largest distance of the vertices of faces to prim, relative to the
-// tolerance for their size (> 1: off the surface).
-double SparseRun::relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) {
-  std::vector<Vec3> pts, nrm;
-  regionPoints(faces, pts, nrm);
+// tolerance for their size (> 1: off the surface). Callers only compare it
+// with 1, so the first vertex beyond 1 ends the scan (its value is
+// returned); no vertex list is gathered (a maximum and a box do not care
+// that shared vertices are visited more than once).
+double SparseRun::relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const {
+  if (faces.empty()) return 0.0 / std::max(prm_.fit_abs_tol, 0.0);  // as for no points: 0 / tol
+  const Vec3 first = mesh_.positions[mesh_.triangles[faces[0]][0]];
+  Vec3 lo = first, hi = first;
+  for (uint32_t f : faces)
+    for (uint32_t v : mesh_.triangles[f]) {
+      const Vec3& p = mesh_.positions[v];
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    }
   // Size: the patch's diagonal, but at most the local radius of a curved
   // surface (a long facet must not loosen the test across the surface).
-  double size = diagonalOf(pts);
-  if (!pts.empty() && (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone)) {
-    const Vec3 v = pts[0] - prim.point;
+  double size = norm(hi - lo);
+  if (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone) {
+    const Vec3 v = first - prim.point;
     size = std::min(size, norm(v - prim.axis * dot(v, prim.axis)));
   }
   const double tol = std::max(prm_.fit_abs_tol, prm_.fit_rel_tol * size);
   double dev = 0;
-  for (const Vec3& p : pts) dev = std::max(dev, distanceTo(prim, p));
+  for (uint32_t f : faces)
+    for (uint32_t v : mesh_.triangles[f]) {
+      dev = std::max(dev, distanceTo(prim, mesh_.positions[v]));
+      if (dev > tol && dev / tol > 1.0) return dev / tol;
+    }
   return dev / tol;
 }
 
