@@ -2,6 +2,10 @@
 // patches in none), their least-squares fits, and cadseg's additions
 // beyond the paper: dense-seeded plane patches, merge_coplanar and
 // grow_regions (sparse.h).
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -72,9 +76,10 @@ void SparseRun::addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std:
   for (auto& c : cands) std::sort(c.faces.begin(), c.faces.end());
 }
 
-std::optional<FitResult> SparseRun::fitRegion(SurfaceType type, const std::vector<uint32_t>& faces, const Vec3& hint) {
+std::optional<FitResult> SparseRun::fitRegion(SurfaceType type, const std::vector<uint32_t>& faces, const Vec3& hint,
+                                              VertexMarks& vm) const {
   std::vector<Vec3> pts, nrm;
-  regionPoints(faces, pts, nrm);
+  regionPoints(faces, pts, nrm, vm);
   std::optional<FitResult> f;
   if (type == SurfaceType::Plane) f = fitPlane(pts);
   else if (type == SurfaceType::Cylinder) f = fitCylinder(pts, nrm, hint, prm_.fit_max_points);
@@ -131,27 +136,36 @@ void SparseRun::buildRegions() {
   res_.region_of_face.assign(F, -1);
   for (size_t r = 0; r < cands.size(); ++r)
     for (uint32_t f : cands[r].faces) res_.region_of_face[f] = int32_t(r);
+  // The regions' fits are independent of each other: in parallel, each
+  // into its own slot (the same result for any thread count).
+  tbb::enumerable_thread_specific<VertexMarks> marks;
+  auto eachRegion = [&](auto&& body) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, cands.size(), 8), [&](const tbb::blocked_range<size_t>& rg) {
+      VertexMarks& vm = marks.local();
+      for (size_t r = rg.begin(); r < rg.end(); ++r) body(r, vm);
+    });
+  };
   std::vector<Primitive> prims(cands.size());
-  for (size_t r = 0; r < cands.size(); ++r) {
-    const auto f = fitRegion(cands[r].type, cands[r].faces, {});
+  eachRegion([&](size_t r, VertexMarks& vm) {
+    const auto f = fitRegion(cands[r].type, cands[r].faces, {}, vm);
     if (f) prims[r] = f->prim;
-  }
+  });
   if (prm_.grow_regions) growRegions(prims, cands);
   res_.regions.resize(cands.size());
-  for (size_t r = 0; r < cands.size(); ++r) {
+  eachRegion([&](size_t r, VertexMarks& vm) {
     Region& R = res_.regions[r];
     R.id = uint32_t(r);
     R.type = cands[r].type;
     R.faces = cands[r].faces;
     for (uint32_t f : R.faces) R.area += fm_.area[f];
-    const auto f = fitRegion(R.type, R.faces, prims[r].axis);
+    const auto f = fitRegion(R.type, R.faces, prims[r].axis, vm);
     if (f) {
       R.fit = f->prim;
       R.rms = f->rms;
     } else {
       R.fit = prims[r];
     }
-  }
+  });
   for (uint32_t f = 0; f < F; ++f)
     if (!dense_[f] && res_.region_of_face[f] < 0) res_.unassigned_sparse.push_back(f);
 }

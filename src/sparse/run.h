@@ -24,9 +24,19 @@ class SparseRun {
   SparseResult run();
 
  private:
+  // Per-vertex stamps of regionPoints: the run's own, or one per thread in
+  // the parallel region fits.
+  struct VertexMarks {
+    std::vector<uint32_t> mark;
+    uint32_t stamp = 0;
+  };
   // Unique vertices of faces (ascending face order of first use) and, for
   // each, the normal of the first face using it.
-  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm);
+  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
+                    VertexMarks& vm) const;
+  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm) {
+    regionPoints(faces, pts, nrm, marks_);
+  }
   std::vector<uint32_t> facesOf(const std::vector<uint32_t>& patches) const;
   Typed typeCurved(const std::vector<uint32_t>& faces, const GaussPlane& g);
   double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const;
@@ -44,7 +54,10 @@ class SparseRun {
   };
   std::vector<uint8_t> planePatches() const;
   void addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std::vector<Cand>& cands);
-  std::optional<FitResult> fitRegion(SurfaceType type, const std::vector<uint32_t>& faces, const Vec3& hint);
+  // The region's fit; independent of every other region (buildRegions runs
+  // them in parallel, each thread with its own marks).
+  std::optional<FitResult> fitRegion(SurfaceType type, const std::vector<uint32_t>& faces, const Vec3& hint,
+                                     VertexMarks& vm) const;
   void growRegions(const std::vector<Primitive>& prims, std::vector<Cand>& cands);
   void buildRegions();
 
@@ -54,8 +67,7 @@ class SparseRun {
   const std::vector<uint8_t>& dense_;
   SparseParams prm_;  // the caller's, α_angle raised to the mesh's facet step
   const Patches P_;
-  std::vector<uint32_t> vmark_;  // scratch, per vertex
-  uint32_t stamp_ = 0;
+  VertexMarks marks_;  // scratch, per vertex
   const GaussPlane* current_ = nullptr;  // the circle whose groups are checked
   bool check_axis_ = true;  // off for recovered chains (their Gauss plane is only a hint)
   std::vector<uint8_t> curved_;    // per patch: in a curved group

@@ -68,7 +68,6 @@ SparseRun::SparseRun(const Mesh& mesh, const Adjacency& adj, const FaceMetrics& 
                      const SparseParams& prm)
     : mesh_(mesh), adj_(adj), fm_(fm), dense_(dense), prm_(prm),
       P_(buildPatches(mesh, adj, dense, fm.normal, fm.area, prm)),
-      vmark_(mesh.numVertices(), 0),
       curved_(P_.size(), 0),
       in_group_(P_.size(), 0) {
   if (prm_.facet_step_factor > 0) {
@@ -77,16 +76,19 @@ SparseRun::SparseRun(const Mesh& mesh, const Adjacency& adj, const FaceMetrics& 
                                       std::max(prm_.alpha_angle_deg, prm_.alpha_angle_max_deg));
   }
   res_.alpha_angle_used_deg = prm_.alpha_angle_deg;
+  marks_.mark.assign(mesh.numVertices(), 0);
 }
 
-void SparseRun::regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm) {
+void SparseRun::regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
+                             VertexMarks& vm) const {
   pts.clear();
   nrm.clear();
-  ++stamp_;
+  if (vm.mark.size() != mesh_.numVertices()) vm.mark.assign(mesh_.numVertices(), 0), vm.stamp = 0;
+  if (++vm.stamp == 0) std::fill(vm.mark.begin(), vm.mark.end(), 0), vm.stamp = 1;
   for (uint32_t f : faces)
     for (uint32_t v : mesh_.triangles[f]) {
-      if (vmark_[v] == stamp_) continue;
-      vmark_[v] = stamp_;
+      if (vm.mark[v] == vm.stamp) continue;
+      vm.mark[v] = vm.stamp;
       pts.push_back(mesh_.positions[v]);
       nrm.push_back(fm_.normal[f]);
     }
