@@ -14,38 +14,30 @@
 #include "cadseg/fit.h"
 #include "fit/basis.h"
 #include "fit/lm.h"
+#include "fit/torus.h"
 
 namespace cadseg {
 
-namespace {
+namespace fit {
 
-using V3 = Eigen::Vector3d;
-
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-struct TorusParams {
-  V3 c, d;  // centre, unit axis
-  double R, r;
-};
-
-double torusDistance(const TorusParams& t, const V3& p) {
-  const V3 q = p - t.c;
+double torusDistance(const TorusParams& t, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = p - t.c;
   const double z = q.dot(t.d);
   const double rho = (q - z * t.d).norm();
   return std::hypot(rho - t.R, z) - t.r;
 }
 
-// Any unit vector perpendicular to d, and a second one completing the frame
-// (the shared pair, negated: the orientation this fit was measured with).
-void frame(const V3& d, V3& u, V3& v) {
-  const fit::PerpendicularPair b = fit::perpendicularPair({d.x(), d.y(), d.z()});
+// The shared perpendicular pair, negated: the orientation this fit was
+// measured with.
+void torusFrame(const Eigen::Vector3d& d, Eigen::Vector3d& u, Eigen::Vector3d& v) {
+  const PerpendicularPair b = perpendicularPair({d.x(), d.y(), d.z()});
   u = {-b.e1.x, -b.e1.y, -b.e1.z};
   v = {-b.e2.x, -b.e2.y, -b.e2.z};
 }
 
-TorusParams perturb(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) {
-  V3 u, v;
-  frame(t.d, u, v);
+TorusParams perturbTorus(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) {
+  Eigen::Vector3d u, v;
+  torusFrame(t.d, u, v);
   TorusParams o = t;
   o.c = t.c + x.head<3>();
   o.d = (t.d + x(3) * u + x(4) * v).normalized();
@@ -53,6 +45,36 @@ TorusParams perturb(const TorusParams& t, const Eigen::Matrix<double, 7, 1>& x) 
   o.r = t.r + x(6);
   return o;
 }
+
+// With q = p - c, z = q.d, w = q - z d, rho = |w|, a = w / rho, m = rho - R,
+// s = hypot(m, z): de/dc = -(m a + z d) / s; tilting d by t (across d)
+// moves z by q.t and rho by -z (a.t), so de/dtilt = z ((q.t) - m (a.t)) / s;
+// de/dR = -m / s; de/dr = -1.
+bool torusResidualGradient(const TorusParams& t, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                           const Eigen::Vector3d& p, double& e, Eigen::Matrix<double, 7, 1>& J) {
+  const Eigen::Vector3d q = p - t.c;
+  const double z = q.dot(t.d);
+  const Eigen::Vector3d w = q - z * t.d;
+  const double rho = w.norm();
+  const double m = rho - t.R;
+  const double s = std::hypot(m, z);
+  e = s - t.r;
+  if (!(rho > 0) || !(s > 0)) return false;
+  const Eigen::Vector3d a = w / rho;
+  const Eigen::Vector3d dc = -(m * a + z * t.d) / s;
+  J << dc.x(), dc.y(), dc.z(), z * (q.dot(u) - m * a.dot(u)) / s, z * (q.dot(v) - m * a.dot(v)) / s, -m / s, -1.0;
+  return true;
+}
+
+}  // namespace fit
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+using fit::TorusParams;
+using fit::torusDistance;
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // The axis from the normal lines (Plücker): false when undetermined.
 // q: the points in the scaled frame; d: unit axis; axis_point on it.
@@ -140,29 +162,25 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
     return s;
   };
   P.normal = [&](const std::vector<double>& y, fit::LmProblem<7>::Matrix& JtJ, fit::LmProblem<7>::Vector& g) {
-    // Forward-difference Jacobian of the residuals in the 7 local parameters.
+    // Analytic gradients (torusResidualGradient; forward differences took
+    // eight distances per point). Points with no gradient are left out.
     const TorusParams tt = unpack(y);
-    const double h = 1e-7;
+    V3 fu, fv;
+    fit::torusFrame(tt.d, fu, fv);
     Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Zero();
     Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
-    std::array<TorusParams, 7> tp;
-    for (int k = 0; k < 7; ++k) {
-      Eigen::Matrix<double, 7, 1> e = Eigen::Matrix<double, 7, 1>::Zero();
-      e(k) = h;
-      tp[k] = perturb(tt, e);
-    }
+    Eigen::Matrix<double, 7, 1> J;
+    double r0;
     for (const auto& p : q) {
-      const double r0 = torusDistance(tt, p);
-      Eigen::Matrix<double, 7, 1> J;
-      for (int k = 0; k < 7; ++k) J(k) = (torusDistance(tp[k], p) - r0) / h;
-      N += J * J.transpose();
-      rhs += J * r0;
+      if (!fit::torusResidualGradient(tt, fu, fv, p, r0, J)) continue;
+      N.noalias() += J * J.transpose();
+      rhs.noalias() += J * r0;
     }
     JtJ = N;
     g = rhs;
   };
   P.retract = [&](const std::vector<double>& y, const fit::LmProblem<7>::Vector& dx) {
-    return pack(perturb(unpack(y), dx));
+    return pack(fit::perturbTorus(unpack(y), dx));
   };
   fit::LmOptions o;
   o.damping = fit::LmDamping::Scaled;

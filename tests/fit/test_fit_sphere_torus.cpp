@@ -7,6 +7,7 @@
 
 #include "cadseg/error.h"
 #include "cadseg/fit.h"
+#include "fit/torus.h"
 
 using namespace cadseg;
 
@@ -105,4 +106,68 @@ TEST(FitTorus, UndeterminedGivesNullopt) {
   EXPECT_FALSE(fitTorus(pts, nrm));
   EXPECT_FALSE(fitTorus(pts, {}));
   EXPECT_THROW(fitTorus(pts, {{0, 0, 1}}), Error);
+}
+
+// Vertices exactly on a torus (a fillet band of five rows, as a CAD mesher
+// leaves them) with rough normals (the start's axis is off): the steps
+// (analytic Jacobian) reach the surface to round-off, so the exact-type
+// test of typing can see it.
+TEST(FitTorus, ExactBandFitsToRoundOff) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> tilt(0, 0.05);
+  const double R = 40, r = 2.5;
+  const Vec3 c{-3, 7, 12};
+  const Vec3 axis = normalized(Vec3{0.3, -0.4, 1});
+  const Vec3 e1 = normalized(cross(axis, {1, 0, 0})), e2 = cross(axis, e1);
+  std::vector<Vec3> pts, nrm;
+  for (int i = 0; i < 90; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double uu = 2 * std::numbers::pi * i / 90, vv = 0.5 * std::numbers::pi * j / 4;
+      const Vec3 radial = e1 * std::cos(uu) + e2 * std::sin(uu);
+      const Vec3 n = radial * std::cos(vv) + axis * std::sin(vv);
+      pts.push_back(c + radial * R + n * r);
+      nrm.push_back(normalized(n + Vec3{tilt(rng), tilt(rng), tilt(rng)}));
+    }
+  const auto f = fitTorus(pts, nrm);
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f->prim.radius, R, 1e-9 * R);
+  EXPECT_NEAR(f->prim.radius2, r, 1e-9 * R);
+  EXPECT_LT(f->rms, 1e-10 * R);
+  EXPECT_LT(f->max_dev, 1e-9 * R);
+}
+
+// The torus residual's analytic gradient matches central differences of the
+// distance in the fit's own local parameters (perturbTorus), on a ring torus
+// and on a spindle torus's inner sheet (R < 0).
+TEST(FitTorus, ResidualGradientMatchesDifferences) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const double R : {3.0, -0.8}) {
+    fit::TorusParams t{{0.1, -0.2, 0.3}, Eigen::Vector3d(0.2, -0.1, 1).normalized(), R, 1.2};
+    Eigen::Vector3d fu, fv;
+    fit::torusFrame(t.d, fu, fv);
+    EXPECT_NEAR(fu.dot(t.d), 0, 1e-15);
+    EXPECT_NEAR(fv.dot(t.d), 0, 1e-15);
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d p(3 * u(rng), 3 * u(rng), 2 * u(rng));
+      double e;
+      Eigen::Matrix<double, 7, 1> J;
+      ASSERT_TRUE(fit::torusResidualGradient(t, fu, fv, p, e, J));
+      EXPECT_DOUBLE_EQ(e, fit::torusDistance(t, p));
+      const double h = 1e-6;
+      for (int k = 0; k < 7; ++k) {
+        Eigen::Matrix<double, 7, 1> x = Eigen::Matrix<double, 7, 1>::Zero();
+        x(k) = h;
+        const double plus = fit::torusDistance(fit::perturbTorus(t, x), p);
+        x(k) = -h;
+        const double minus = fit::torusDistance(fit::perturbTorus(t, x), p);
+        EXPECT_NEAR(J(k), (plus - minus) / (2 * h), 1e-7) << "R " << R << " point " << i << " parameter " << k;
+      }
+    }
+  }
+  // On the axis the residual has no gradient.
+  fit::TorusParams t{{0, 0, 0}, {0, 0, 1}, 3, 1};
+  double e;
+  Eigen::Matrix<double, 7, 1> J;
+  EXPECT_FALSE(fit::torusResidualGradient(t, {1, 0, 0}, {0, 1, 0}, {0, 0, 2}, e, J));
 }
