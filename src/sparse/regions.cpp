@@ -37,18 +37,25 @@ void SparseRun::addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std:
   UnionFind dsu(P_.size());
   const double cos_coplanar = std::cos(prm_.coplanar_angle_deg * M_PI / 180.0);
   if (prm_.merge_coplanar) {
-    std::vector<Primitive> pf(P_.size());
+    // Each plane patch's plane: its normal and the mean offset of its
+    // vertices (only the offsets kept: a Primitive per patch was an eighth
+    // of the peak memory at 1M triangles).
+    std::vector<double> offset(P_.size(), 0.0);
     std::vector<Vec3> pts, nrm;
     for (uint32_t q = 0; q < P_.size(); ++q) {
       if (!is_plane_patch[q]) continue;
       regionPoints(P_.faces[q], pts, nrm);
-      Primitive& pr = pf[q];
+      double d = 0;
+      for (const Vec3& p : pts) d += dot(P_.normal[q], p);
+      offset[q] = d / double(pts.size());
+    }
+    auto planeOf = [&](uint32_t q) {
+      Primitive pr;
       pr.type = SurfaceType::Plane;
       pr.axis = P_.normal[q];
-      double d = 0;
-      for (const Vec3& p : pts) d += dot(pr.axis, p);
-      pr.offset = d / double(pts.size());
-    }
+      pr.offset = offset[q];
+      return pr;
+    };
     for (uint32_t a = 0; a < P_.size(); ++a) {
       if (!is_plane_patch[a]) continue;
       for (uint32_t b : P_.nbrs[a]) {
@@ -58,7 +65,7 @@ void SparseRun::addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std:
         // Normals too: a thin strip across the plane (a tiny step or a
         // narrow fillet) has its vertices near the plane as well.
         if (dot(P_.normal[a], P_.normal[b]) < cos_coplanar) continue;
-        if (relativeDeviation(P_.faces[small], pf[big]) <= 1.0) dsu.unite(a, b);
+        if (relativeDeviation(P_.faces[small], planeOf(big)) <= 1.0) dsu.unite(a, b);
       }
     }
   }
