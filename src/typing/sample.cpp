@@ -67,35 +67,38 @@ double boxDiagonal(const Mesh& m, const std::vector<uint32_t>& faces) {
 }
 
 size_t deepInteriorVertices(const Mesh& m, const std::vector<uint32_t>& faces) {
-  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  // Per vertex (a per-thread array, reset after use): 1 a vertex of the
+  // faces, 3 on the rim, 2 next to it. Edges as sorted 64-bit keys.
+  enum : uint8_t { kOut = 0, kIn = 1, kNear = 2, kRim = 3 };
+  thread_local std::vector<uint8_t> state;
+  if (state.size() < m.positions.size()) state.resize(m.positions.size(), kOut);
+  std::vector<uint64_t> edges;
   std::vector<uint32_t> verts;
   edges.reserve(3 * faces.size());
-  verts.reserve(3 * faces.size());
   for (uint32_t f : faces)
     for (int c = 0; c < 3; ++c) {
       const uint32_t a = m.triangles[f][c], b = m.triangles[f][(c + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-      verts.push_back(a);
+      edges.push_back(uint64_t(std::min(a, b)) << 32 | std::max(a, b));
+      if (state[a] == kOut) state[a] = kIn, verts.push_back(a);
     }
   std::sort(edges.begin(), edges.end());
-  std::vector<uint32_t> rim;  // vertices of edges used once
-  for (size_t i = 0; i < edges.size();) {
+  for (size_t i = 0; i < edges.size();) {  // the rim: edges in one face only
     size_t j = i;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) rim.push_back(edges[i].first), rim.push_back(edges[i].second);
+    if (j - i == 1) state[uint32_t(edges[i] >> 32)] = state[uint32_t(edges[i])] = kRim;
     i = j;
   }
-  std::sort(rim.begin(), rim.end());
-  rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
-  auto onRim = [&](uint32_t v) { return std::binary_search(rim.begin(), rim.end(), v); };
-  std::vector<uint32_t> near = rim;  // the rim and its neighbours
-  for (const auto& [a, b] : edges)
-    if (onRim(a) != onRim(b)) near.push_back(onRim(a) ? b : a);
-  std::sort(near.begin(), near.end());
-  near.erase(std::unique(near.begin(), near.end()), near.end());
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  return verts.size() - near.size();
+  for (uint64_t e : edges) {  // the rim's neighbours
+    const uint32_t a = uint32_t(e >> 32), b = uint32_t(e);
+    if (state[a] == kRim && state[b] == kIn) state[b] = kNear;
+    else if (state[b] == kRim && state[a] == kIn) state[a] = kNear;
+  }
+  size_t deep = 0;
+  for (uint32_t v : verts) {
+    if (state[v] == kIn) ++deep;
+    state[v] = kOut;
+  }
+  return deep;
 }
 
 double tolerance(const TypingParams& p, double size) { return std::max(p.fit_abs_tol, p.fit_rel_tol * size); }
