@@ -7,6 +7,8 @@
 #include <map>
 #include <string>
 #if defined(__linux__) && defined(__GLIBC__)
+#include <malloc.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <unistd.h>
@@ -35,10 +37,23 @@ void preferHugePages(char** argv) {
 #endif
 }
 
+// Freed large arrays stay with malloc for the next stage instead of going
+// back to the kernel (which zeroes every page again when it is touched
+// anew: clear_page was 8% of a 1M-triangle run's samples): arrays up to
+// 32 MB (glibc's largest mmap threshold) come from the heap, and the heap is
+// not trimmed. Only the process's own peak is held, as it would be anyway.
+void keepFreedMemory() {
+#if defined(__linux__) && defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   preferHugePages(argv);
+  keepFreedMemory();
   using namespace cadseg::cli;
   CLI::App app{"cadseg — segment CAD triangle meshes into planes, cylinders, cones and blend regions\n"
                "(Xiao, Lin, Xian, Gao: CAD mesh model segmentation by clustering, 2011, and beyond).\n"
