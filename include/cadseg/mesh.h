@@ -34,6 +34,8 @@ struct Bounds {
 };
 
 Bounds bounds(const Mesh& mesh);
+// The box of the corners of the given faces (ids < numFaces(); empty for none).
+Bounds bounds(const Mesh& mesh, const std::vector<uint32_t>& faces);
 
 // Maps input coordinates to the scaled frame of paper §3 (bounding box's
 // longest edge = 1, min corner at the origin): x_s = (x - origin) * scale.

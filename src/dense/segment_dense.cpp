@@ -44,21 +44,13 @@ void clusterGroups(const Mesh& scaled, const FaceMetrics& fm, const std::vector<
   for (size_t gi = 0; gi < members.size(); ++gi) {
     if (mparams.monitor) mparams.monitor->at("meanshift", double(gi) / double(members.size()));
     const auto& mem = members[gi];
-    Bounds b;
     std::vector<Vec3> P(mem.size());
     std::vector<double> c(mem.size());
     for (size_t i = 0; i < mem.size(); ++i) {
-      const uint32_t f = mem[i];
-      P[i] = fm.centroid[f];
-      c[i] = curvature[f];
-      for (int k = 0; k < 3; ++k) {
-        const Vec3& v = scaled.corner(f, k);
-        if (b.empty) { b.min = b.max = v; b.empty = false; }
-        b.min = {std::min(b.min.x, v.x), std::min(b.min.y, v.y), std::min(b.min.z, v.z)};
-        b.max = {std::max(b.max.x, v.x), std::max(b.max.y, v.y), std::max(b.max.z, v.z)};
-      }
+      P[i] = fm.centroid[mem[i]];
+      c[i] = curvature[mem[i]];
     }
-    const double l_m = b.longestEdge();
+    const double l_m = bounds(scaled, mem).longestEdge();
     const double h_c = l_m > 0 ? mparams.beta_c / l_m : 0.0;
     tol[gi] = mparams.merge_curvature * h_c;
     int32_t k = 1;

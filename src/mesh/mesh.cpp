@@ -13,6 +13,21 @@ double Bounds::longestEdge() const {
 
 double Bounds::diagonal() const { return empty ? 0.0 : norm(extent()); }
 
+Bounds bounds(const Mesh& mesh, const std::vector<uint32_t>& faces) {
+  Bounds b;
+  for (uint32_t f : faces)
+    for (uint32_t v : mesh.triangles[f]) {
+      const Vec3& p = mesh.positions[v];
+      if (b.empty) {
+        b.min = b.max = p;
+        b.empty = false;
+      }
+      b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y), std::min(b.min.z, p.z)};
+      b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
+    }
+  return b;
+}
+
 Bounds bounds(const Mesh& mesh) {
   Bounds b;
   // Only vertices that some triangle uses count: unused vertices of an OBJ

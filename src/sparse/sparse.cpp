@@ -153,18 +153,11 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
 // that shared vertices are visited more than once).
 double SparseRun::relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const {
   if (faces.empty()) return 0.0 / std::max(prm_.fit_abs_tol, 0.0);  // as for no points: 0 / tol
-  const Vec3 first = mesh_.positions[mesh_.triangles[faces[0]][0]];
-  Vec3 lo = first, hi = first;
-  for (uint32_t f : faces)
-    for (uint32_t v : mesh_.triangles[f]) {
-      const Vec3& p = mesh_.positions[v];
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    }
   // Size: the patch's diagonal, but at most the local radius of a curved
   // surface (a long facet must not loosen the test across the surface).
-  double size = norm(hi - lo);
+  double size = bounds(mesh_, faces).diagonal();
   if (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone) {
-    const Vec3 v = first - prim.point;
+    const Vec3 v = mesh_.positions[mesh_.triangles[faces[0]][0]] - prim.point;
     size = std::min(size, norm(v - prim.axis * dot(v, prim.axis)));
   }
   const double tol = std::max(prm_.fit_abs_tol, prm_.fit_rel_tol * size);

@@ -31,7 +31,7 @@ bool onLargerSurface(const Context& cx, RegionGraph& g, int32_t big, int32_t sma
   // beside the torus fillet it is tangent to). A tiny region (a grid quad
   // is planar on any surface) is not tested.
   if (ps.type != SurfaceType::Freeform && ps.type != pb.type && faces.size() > p.tiny_region_faces) {
-    const double exact = exactTolerance(p, boxDiagonal(cx.m, faces));
+    const double exact = exactTolerance(p, bounds(cx.m, faces).diagonal());
     if (dev > exact && maxDeviation(cx.m, faces, ps, exact) <= exact) return false;
   }
   return !(pb.type == SurfaceType::Plane && !planeNormalsAgree(cx.fm, faces, pb.axis, p.plane_normal_deg)) &&

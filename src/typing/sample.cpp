@@ -54,18 +54,6 @@ double maxDeviation(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
   return dev;
 }
 
-double boxDiagonal(const Mesh& m, const std::vector<uint32_t>& faces) {
-  if (faces.empty()) return 0;
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (uint32_t f : faces)
-    for (uint32_t v : m.triangles[f]) {
-      const Vec3& p = m.positions[v];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-  return norm(hi - lo);
-}
-
 size_t deepInteriorVertices(const Mesh& m, const std::vector<uint32_t>& faces) {
   // Per vertex (a per-thread array, reset after use): 1 a vertex of the
   // faces, 3 on the rim, 2 next to it. Edges as sorted 64-bit keys.

@@ -25,8 +25,6 @@ Sample sampleFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint3
 // beyond limit (then it returns that one: a value > limit). The order-free
 // tests read this instead of a sample: same answer, no gathering or sorting.
 double maxDeviation(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& prim, double limit);
-// Diagonal of the faces' vertices' bounding box (Sample::size without the sample).
-double boxDiagonal(const Mesh& m, const std::vector<uint32_t>& faces);
 
 // Vertices of the faces at least two edges from their rim (the edges in one
 // of the faces only): the points that constrain a surface beyond the rims

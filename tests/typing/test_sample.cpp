@@ -63,7 +63,7 @@ TEST(TypingSample, DeepInteriorVerticesOfACylinderSideAreItsMiddleCircles) {
 }
 
 // The order-free tests' shortcut agrees with the sample: the same largest
-// distance and diagonal, and a stop beyond the limit says "beyond".
+// distance and box diagonal, and a stop beyond the limit says "beyond".
 TEST(TypingSample, MaxDeviationAndBoxDiagonalAgreeWithTheSample) {
   const Fixture fx = cylinder(20, 40, 32, 4);
   const FaceMetrics fm = faceMetrics(fx.mesh);
@@ -71,8 +71,7 @@ TEST(TypingSample, MaxDeviationAndBoxDiagonalAgreeWithTheSample) {
   for (uint32_t f = 0; f < fx.mesh.numFaces(); ++f)
     if (fx.segment_prim[fx.segment[f]].type == SurfaceType::Cylinder) side.push_back(f);
   const Sample smp = sampleFaces(fx.mesh, fm, side);
-  EXPECT_EQ(boxDiagonal(fx.mesh, side), smp.size);
-  EXPECT_EQ(boxDiagonal(fx.mesh, {}), 0.0);
+  EXPECT_EQ(bounds(fx.mesh, side).diagonal(), smp.size);
   // A cylinder of radius 21 on the same axis: every vertex is 1 off it.
   Primitive off;
   off.type = SurfaceType::Cylinder;
