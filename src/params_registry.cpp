@@ -214,6 +214,8 @@ void denseParams(List& l) {
             "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
   l.real(F(curvature, max_lift), {}, {}, 0, 0.999999, "r",
          "cadseg §5.1: the largest centroid lift, as a share of the sphere radius r (below 1)");
+  l.count(F(curvature, max_ball_faces), {}, 0, kCount, "faces",
+          "cadseg §5.1: more triangles than this in a face's sphere shrink its r by sqrt 2 steps (0 = no cap)");
   l.count(F(meanshift, max_seeds), {}, 1, kCount, "seeds",
           "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
   l.pos(F(meanshift, seed_cell), {}, {}, 100, "bandwidths", "cadseg §5.2: bin size in bandwidths");

@@ -19,7 +19,7 @@ enum class CurvatureMethod {
 
 struct CurvatureParams {
   // β_r: sphere radius r = β_r · l_r (l_r: mean side length of the face's
-  // group). 1.25 by measurement: curvature within 5 % on the analytic tests
+  // group; shrunk where max_ball_faces below says so). 1.25 by measurement: curvature within 5 % on the analytic tests
   // (tests/dense) and every blend of the filleted block its own region; at
   // 2.0 the larger sphere blurs the corner patches into the fillet strips.
   double beta_r = 1.25;
@@ -36,6 +36,14 @@ struct CurvatureParams {
   // H₀ is large, from being evaluated far off the surface). Unitless,
   // default 0.1, range [0, 1); also widens the BVH query to r (1 + max_lift).
   double max_lift = 0.1;
+  // Beyond the paper (Exact only): when more than this many triangles meet
+  // a face's sphere (their boxes do), r shrinks by √2 until they fit (at
+  // most 8 times) and the centroid is not lifted, so that each face's work
+  // is bounded whatever the density. This happens where l_r is set by long
+  // slivers beside fine triangles: on the shared data 0.24 % of the dense
+  // faces, on a 1M re-tessellation up to a third (bench/README.md).
+  // 0 = no cap.
+  size_t max_ball_faces = 512;
   int threads = 0;           // 0 = all cores; results identical for any count
   ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };

@@ -119,8 +119,9 @@ inline bool boxMeetsBall(const float* lo, const float* hi, const double* c, doub
 }
 }  // namespace
 
-void TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out) const {
-  if (nodes_.empty()) return;
+bool TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out, size_t limit) const {
+  if (nodes_.empty()) return true;
+  const size_t stop = out.size() + std::min(limit, SIZE_MAX - out.size());
   const double c[3] = {centre.x, centre.y, centre.z};
   // Widened a little: float boxes are rounded outwards already.
   const double r2 = radius * radius * (1 + 1e-9);
@@ -136,11 +137,13 @@ void TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint3
         const uint32_t s = tri_[i];
         if (boxMeetsBall(&box_[6 * s], &box_[6 * s + 3], c, r2)) out.push_back(face_[s]);
       }
+      if (out.size() > stop) return false;
       continue;
     }
     stack[sp++] = nd.first;
     stack[sp++] = id + 1;
   }
+  return true;
 }
 
 }  // namespace cadseg::dense

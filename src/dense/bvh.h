@@ -2,6 +2,7 @@
 // triangles, built once, so that the curvature of a face only looks at the
 // few triangles near its small sphere (a local query, not a whole-mesh one).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +22,11 @@ class TriangleBvh {
   // Appends to out the triangles whose box meets the axis-aligned box
   // [lo, hi] (no duplicates, in tree order — deterministic).
   void query(const Vec3& lo, const Vec3& hi, std::vector<uint32_t>& out) const;
-  // Appends the triangles whose box meets the ball (centre, radius).
-  void queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out) const;
+  // Appends the triangles whose box meets the ball (centre, radius). With a
+  // limit, stops once more than `limit` were appended and returns false (out
+  // then holds a tree-dependent subset: use only the fact that the full set
+  // is larger than the limit); true when out holds the whole set.
+  bool queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out, size_t limit = SIZE_MAX) const;
 
  private:
   uint32_t build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen);

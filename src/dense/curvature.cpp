@@ -1,5 +1,6 @@
 // Paper §5.1: integral-invariant mean curvature at face barycentres,
-// H(P) = (2πr² − A_in(r, P)) / (πr³), r = β_r · l_r.
+// H(P) = (2πr² − A_in(r, P)) / (πr³), r = β_r · l_r (shrunk where more
+// than CurvatureParams::max_ball_faces triangles meet the sphere).
 //
 // How A_in is computed (documented choice; the paper subdivides the sphere
 // into 80 spherical triangles and refines the crossing ones three times,
@@ -242,13 +243,29 @@ double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBv
               const CurvatureParams& params, std::vector<uint32_t>& local) {
   const Vec3& P = fm.centroid[f];
   const Vec3& nf = fm.normal[f];
-  // Query once with room for the lifted point (|δ| <= max_lift · r).
-  local.clear();
-  bvh.queryBall(P, r * (1 + params.max_lift), local);
+  // Query once with room for the lifted point (|δ| <= max_lift · r). Where
+  // more than max_ball_faces triangles meet it (fine triangles beside the
+  // long slivers that set l_r), r shrinks by √2 until they fit, at most
+  // kMaxShrinks times: each face's work stays bounded whatever the density.
+  constexpr int kMaxShrinks = 8;
+  const size_t limit = params.max_ball_faces > 0 ? params.max_ball_faces : SIZE_MAX;
+  bool shrunk = false;
+  for (int k = 0;; ++k) {
+    local.clear();
+    if (bvh.queryBall(P, r * (1 + params.max_lift), local, k < kMaxShrinks ? limit : SIZE_MAX)) break;
+    r *= std::sqrt(0.5);
+    shrunk = true;
+  }
   std::sort(local.begin(), local.end());  // sums in face order: H does not depend on the tree
   // P lies in its own face's plane (flux 0).
   double omega = clippedOmega(scaled, fm.normal, local, P, r, f);
-  if (params.lift_centroid && !(nf == Vec3{})) {
+  // A shrunk sphere is smaller than the long sides of its face: the lift's
+  // model below (curvature alike in every direction over a face inside the
+  // sphere) overstates the depth of a sliver, curved across only, by
+  // (length / width)² — and a lift clamped at max_lift · r then biases H by
+  // about 2 max_lift / r. There the centroid's own depth (of the order of
+  // width² H) is negligible: no lift (tests/dense, the sliver cylinder).
+  if (params.lift_centroid && !shrunk && !(nf == Vec3{})) {
     // Second pass at P' = P + δ n. A smooth surface of mean curvature H₀
     // through the corners lies ½ H₀ · mean |v_i − P|² above the centroid,
     // but the faceted surface around P is itself below the smooth one:

@@ -69,6 +69,35 @@ TEST(TriangleBvh, BallQueryMatchesBruteForce) {
   }
 }
 
+TEST(TriangleBvh, BallQueryWithLimitStopsOnlyAboveIt) {
+  // With a limit the query says whether the whole set is larger than it;
+  // when it is not, the set is the unlimited one, in the same order.
+  const Mesh m = randomSoup(3000, 7);
+  const dense::TriangleBvh bvh(m);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.1, 1.1), rad(0.0, 0.3);
+  std::uniform_int_distribution<size_t> lim(0, 400);
+  int stopped = 0, whole = 0;
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 c{u(rng), u(rng), u(rng)};
+    const double r = rad(rng);
+    const size_t limit = lim(rng);
+    std::vector<uint32_t> all, some;
+    EXPECT_TRUE(bvh.queryBall(c, r, all));
+    const bool complete = bvh.queryBall(c, r, some, limit);
+    EXPECT_EQ(complete, all.size() <= limit) << "query " << q;
+    if (complete) {
+      EXPECT_EQ(some, all);
+      ++whole;
+    } else {
+      EXPECT_GT(some.size(), limit);
+      ++stopped;
+    }
+  }
+  EXPECT_GT(stopped, 20);
+  EXPECT_GT(whole, 20);
+}
+
 TEST(TriangleBvh, BoxQueryMatchesBruteForce) {
   const Mesh m = randomSoup(2000, 3);
   const dense::TriangleBvh bvh(m, 2);

@@ -69,6 +69,39 @@ TEST(DenseCurvature, CylinderIsOneOverTwoR) {
   EXPECT_LE(e.max_rel, 0.15);
 }
 
+TEST(DenseCurvature, BallFaceCapShrinksTheSphereOnSlivers) {
+  // One ring of 400 axial slivers 4 long and 0.016 wide (an exporter's
+  // fine cylinder): their mean side sets r = β_r l_r ≈ 3.3 > R, a sphere
+  // holding the whole part, and H is meaningless. With the cap, r shrinks
+  // until at most 64 triangles meet the sphere (about 0.2): H = 1/(2R).
+  const double R = 1.0, h = 4.0;
+  const Mesh m = closedCylinder(R, h, 400, 1);
+  auto mid = [&](const Vec3& p) {
+    const double rho = std::hypot(p.x, p.y);
+    return (rho > 0.9 * R && p.z > 1 && p.z < 3) ? 1.0 / (2 * R) : double(NAN);  // centroids at h/3, 2h/3
+  };
+  CurvatureParams capped;
+  capped.max_ball_faces = 64;
+  const Err e = curvatureError(m, mid, capped);
+  report("sliver cylinder, cap 64", e);
+  EXPECT_EQ(e.n, 800u);
+  EXPECT_LE(e.max_rel, 0.05);
+  CurvatureParams uncapped;
+  uncapped.max_ball_faces = 0;
+  const Err u = curvatureError(m, mid, uncapped);
+  report("sliver cylinder, no cap", u);
+  EXPECT_GT(u.mean_rel, 0.2);
+  // A cap above the count changes nothing, bit for bit.
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams loose;
+  loose.max_ball_faces = 100000;
+  const auto a = meanCurvature(m, Adjacency{}, faces, group, uncapped);
+  const auto b = meanCurvature(m, Adjacency{}, faces, group, loose);
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+}
+
 TEST(DenseCurvature, TorusOuterAndInnerEquator) {
   const double R = 3.0, a = 1.0;
   const Mesh m = torus(R, a, 250, 63);  // edge ≈ 0.1 a
