@@ -54,10 +54,11 @@ template class PointIndex<4>;
 
 // ---------------------------------------------------------------------------
 
-WindowSumTree::WindowSumTree(const std::vector<Vec3>& P, const std::vector<double>& c, int leaf_size) {
+WindowSumTree::WindowSumTree(const std::vector<Vec3>& P, const std::vector<double>& c, double c_scale,
+                             int leaf_size) {
   const size_t n = P.size();
   pts_.resize(n);
-  // Split the c axis in units comparable to space: scale by the spread ratio.
+  // Split the c axis in units comparable to space: c_scale, or the spread ratio.
   double clo = INFINITY, chi = -INFINITY, plo = INFINITY, phi = -INFINITY;
   for (size_t i = 0; i < n; ++i) {
     pts_[i] = {P[i].x, P[i].y, P[i].z, c[i]};
@@ -65,7 +66,9 @@ WindowSumTree::WindowSumTree(const std::vector<Vec3>& P, const std::vector<doubl
     chi = std::max(chi, c[i]);
     for (int k = 0; k < 3; ++k) { plo = std::min(plo, P[i][k]); phi = std::max(phi, P[i][k]); }
   }
-  const double cscale = (n && chi > clo && phi > plo) ? (phi - plo) / (chi - clo) : 1.0;
+  const double cscale = (c_scale > 0 && std::isfinite(c_scale)) ? c_scale
+                        : (n && chi > clo && phi > plo) ? (phi - plo) / (chi - clo)
+                                                        : 1.0;
   order_.resize(n);
   for (size_t i = 0; i < n; ++i) order_[i] = static_cast<uint32_t>(i);
   if (n == 0) return;

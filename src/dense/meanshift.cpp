@@ -6,7 +6,8 @@
 //
 // Cost: h_g = 0.3 l_m windows hold a large part of a strip, so a naive sum is
 // O(n) per step. The window sum comes from a k-d tree with per-node sums
-// (WindowSumTree): exact for the paper's kernel. The number of trajectories
+// (WindowSumTree, its nodes shaped like the h_g × h_c window): exact for
+// the paper's kernel. The number of trajectories
 // is capped (MeanShiftParams::max_seeds, binning documented there); below
 // the cap every point runs its own trajectory as in the paper.
 #include "mesh/union_find.h"
@@ -104,7 +105,7 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
   const std::vector<std::array<double, 4>> seeds = seedPoints(P, c, h_g, h_c, params, seed_of);
   res.seeds = seeds.size();
 
-  const dense::WindowSumTree tree(P, c);
+  const dense::WindowSumTree tree(P, c, h_g / h_c);
   std::vector<std::array<double, 4>> modes(seeds.size());
   std::vector<int> iters(seeds.size(), 0);
   const double tg = params.tolerance * h_g, tc = params.tolerance * h_c;

@@ -53,28 +53,32 @@ TEST(WindowSumTree, WindowSumsMatchBruteForce) {
     P[i] = {u(rng), u(rng), u(rng)};
     c[i] = cu(rng);
   }
-  const dense::WindowSumTree tree(P, c);
-  for (int q = 0; q < 100; ++q) {
-    const Vec3 y{u(rng), u(rng), u(rng)};
-    const double yc = cu(rng), hg = 0.05 + 0.3 * u(rng), hc = 0.2 + 2 * u(rng);
-    const auto s = tree.window(y, yc, hg, hc);
-    double cnt = 0, sc = 0;
-    Vec3 sp{};
-    for (size_t i = 0; i < P.size(); ++i)
-      if (norm2(P[i] - y) <= hg * hg && std::abs(c[i] - yc) <= hc) {
-        cnt += 1;
-        sp += P[i];
-        sc += c[i];
-      }
-    ASSERT_EQ(s.count, cnt) << "query " << q;  // every point inside both windows, once
-    EXPECT_NEAR(s.p.x, sp.x, 1e-9 * (1 + cnt));
-    EXPECT_NEAR(s.p.y, sp.y, 1e-9 * (1 + cnt));
-    EXPECT_NEAR(s.p.z, sp.z, 1e-9 * (1 + cnt));
-    EXPECT_NEAR(s.c, sc, 1e-9 * (1 + cnt));
+  // Split by the spread ratio (c_scale 0) and window-shaped (a fixed ratio,
+  // as the mean shift passes h_g / h_c): the same sums.
+  for (double c_scale : {0.0, 0.05, 20.0}) {
+    const dense::WindowSumTree tree(P, c, c_scale);
+    for (int q = 0; q < 100; ++q) {
+      const Vec3 y{u(rng), u(rng), u(rng)};
+      const double yc = cu(rng), hg = 0.05 + 0.3 * u(rng), hc = 0.2 + 2 * u(rng);
+      const auto s = tree.window(y, yc, hg, hc);
+      double cnt = 0, sc = 0;
+      Vec3 sp{};
+      for (size_t i = 0; i < P.size(); ++i)
+        if (norm2(P[i] - y) <= hg * hg && std::abs(c[i] - yc) <= hc) {
+          cnt += 1;
+          sp += P[i];
+          sc += c[i];
+        }
+      ASSERT_EQ(s.count, cnt) << "query " << q;  // every point inside both windows, once
+      EXPECT_NEAR(s.p.x, sp.x, 1e-9 * (1 + cnt));
+      EXPECT_NEAR(s.p.y, sp.y, 1e-9 * (1 + cnt));
+      EXPECT_NEAR(s.p.z, sp.z, 1e-9 * (1 + cnt));
+      EXPECT_NEAR(s.c, sc, 1e-9 * (1 + cnt));
+    }
+    // A window holding everything sums every point.
+    const auto all = tree.window({0.5, 0.5, 0.5}, 0, 10, 10);
+    EXPECT_EQ(all.count, double(P.size()));
   }
-  // A window holding everything sums every point.
-  const auto all = tree.window({0.5, 0.5, 0.5}, 0, 10, 10);
-  EXPECT_EQ(all.count, double(P.size()));
   const dense::WindowSumTree none({}, {});
   EXPECT_EQ(none.window({0, 0, 0}, 0, 1, 1).count, 0.0);
 }
