@@ -20,6 +20,7 @@ struct SplitOptions {
   MeshInputOptions in;
   std::string prefix;
   bool plot = false;
+  bool quiet = false;
   std::string rule = "robust";
   std::optional<double> log_m;
   bool no_split = false;
@@ -148,6 +149,8 @@ int run() {
   const std::string rule = p.no_split ? "none" : p.log_m_threshold ? "manual" : g_opt.rule;
   if (g_opt.plot) writeFileAtomic(g_opt.prefix + ".logm.svg", logMSvg(r, "log m curve: " + g_opt.in.path, rule));
 
+  if (!r.degenerate.empty()) warn(fmt::format("{} degenerate faces (zero-length edge or zero area)", r.degenerate.size()));
+  if (g_opt.quiet) return 0;
   std::cout << fmt::format("faces          {}\n", r.dense.size());
   std::cout << fmt::format("dense          {}\n", r.dense_count);
   std::cout << fmt::format("sparse         {}\n", r.dense.size() - r.dense_count);
@@ -160,7 +163,6 @@ int run() {
     std::cout << fmt::format("curved_dense   {} (above the line, doubly curved neighbourhood)\n", r.doubly_curved.size());
   std::cout << fmt::format("left_out       {} (area < {:g} or degenerate; {} degenerate)\n", r.tiny.size(),
                            p.tiny_area, r.degenerate.size());
-  if (!r.degenerate.empty()) warn(fmt::format("{} degenerate faces (zero-length edge or zero area)", r.degenerate.size()));
   return 0;
 }
 
@@ -172,6 +174,7 @@ CLI::App* setup(CLI::App& app) {
   addMeshInput(cmd, g_opt.in);
   cmd->add_option("-o,--output", g_opt.prefix, "Output prefix: PREFIX.split.txt (`sparse`/`dense` per triangle), "
                                                "PREFIX.split.ply (sparse green, dense red)")->required();
+  cmd->add_flag("-q,--quiet", g_opt.quiet, "No summary on stdout (warnings still go to stderr)");
   cmd->add_flag("--plot", g_opt.plot, "Also write PREFIX.logm.svg: log m over the sorted faces with the dividing line (Fig. 3)");
   cmd->add_option("--split-rule", g_opt.rule,
                   "Automatic dividing rule: robust (default; faces with a flat neighbourhood are sparse, an Otsu "

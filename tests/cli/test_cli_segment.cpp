@@ -373,7 +373,7 @@ TEST(CliHelp, EveryVerbHelpExitsZeroAndListsItsOptions) {
   const std::map<std::string, std::vector<std::string>> expect = {
       {"info", {"--json", "--weld-tolerance", "--max-triangles"}},
       {"demo", {"--out", "--part", "--list"}},
-      {"split", {"--output", "--plot", "--split-rule", "--split-log-m", "--no-split", "--tiny-area"}},
+      {"split", {"--output", "--quiet", "--plot", "--split-rule", "--split-log-m", "--no-split", "--tiny-area"}},
       {"segment",
        {"--output", "--threads", "--quiet", "--obj", "--params", "--seed", "--split-log-m", "--no-split", "--split-rule",
         "--alpha-p", "--needle-ratio", "--hough-angle", "--hough-rho", "--hough-votes", "--gauss-dist", "--alpha-angle",
