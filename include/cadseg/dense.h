@@ -19,9 +19,10 @@ enum class CurvatureMethod {
 
 struct CurvatureParams {
   // β_r: sphere radius r = β_r · l_r (l_r: mean side length of the face's
-  // group; shrunk where max_ball_faces below says so). 1.25 by measurement: curvature within 5 % on the analytic tests
-  // (tests/dense) and every blend of the filleted block its own region; at
-  // 2.0 the larger sphere blurs the corner patches into the fillet strips.
+  // group; shrunk where max_ball_faces below says so). 1.25 by measurement:
+  // curvature within 5 % on the analytic tests (tests/dense) and every blend
+  // of the filleted block its own region; at 2.0 the larger sphere blurs the
+  // corner patches into the fillet strips.
   double beta_r = 1.25;
   CurvatureMethod method = CurvatureMethod::Exact;
   // PaperSphere only: times the spherical triangles crossing the surface are
@@ -41,7 +42,8 @@ struct CurvatureParams {
   // most 8 times) and the centroid is not lifted, so that each face's work
   // is bounded whatever the density. This happens where l_r is set by long
   // slivers beside fine triangles: on the shared data 0.24 % of the dense
-  // faces, on a 1M re-tessellation up to a third (bench/README.md).
+  // faces, on a 1M re-tessellation of a filleted part a quarter of them,
+  // with most of the work (bench/README.md).
   // 0 = no cap.
   size_t max_ball_faces = 512;
   int threads = 0;           // 0 = all cores; results identical for any count
