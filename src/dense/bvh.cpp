@@ -1,6 +1,8 @@
 // Paper §5.1 support: triangle AABB tree for local curvature queries.
 #include "dense/bvh.h"
 
+#include "dense/median_tree.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,34 +19,6 @@ std::vector<uint32_t> allFaces(const Mesh& mesh) {
   std::vector<uint32_t> f(mesh.numFaces());
   for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<uint32_t>(i);
   return f;
-}
-}  // namespace
-
-namespace {
-// Nodes of the tree over n triangles when every node above leaf_size splits
-// at its median: sizes at one depth take at most two values (m and m + 1),
-// so this walks the depths with their counts.
-size_t nodeBound(size_t n, size_t leaf_size) {
-  size_t total = 0;
-  size_t lo = n, nlo = 1, nhi = 0;  // nlo nodes of lo triangles, nhi of lo + 1
-  while (nlo + nhi > 0) {
-    total += nlo + nhi;
-    size_t next_lo = 0, c_lo = 0, c_hi = 0;
-    bool have = false;
-    auto add = [&](size_t size, size_t count) {
-      if (count == 0 || size <= leaf_size) return;
-      for (size_t part : {size / 2, size - size / 2}) {
-        if (!have) { next_lo = part; have = true; }
-        if (part < next_lo) { c_hi += c_lo; c_lo = 0; next_lo = part; }
-        if (part == next_lo) c_lo += count;
-        else c_hi += count;  // part == next_lo + 1
-      }
-    };
-    add(lo, nlo);
-    add(lo + 1, nhi);
-    lo = next_lo, nlo = c_lo, nhi = c_hi;
-  }
-  return total;
 }
 }  // namespace
 
@@ -69,7 +43,7 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, const std::vector<uint32_t>& faces, i
   if (n == 0) return;
   // Exactly the nodes median splits make (fewer where a node's centroids
   // coincide): no growth, whose copy was the curvature stage's peak.
-  nodes_.reserve(nodeBound(n, std::max(1, leaf_size)));
+  nodes_.reserve(medianTreeNodes(n, std::max(1, leaf_size)));
   build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen);
 }
 

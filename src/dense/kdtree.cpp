@@ -6,6 +6,8 @@
 #include <cmath>
 #include <nanoflann.hpp>
 
+#include "dense/median_tree.h"
+
 namespace cadseg::dense {
 
 template <int D>
@@ -58,21 +60,13 @@ WindowSumTree::WindowSumTree(const std::vector<Vec3>& P, const std::vector<doubl
                              int leaf_size) {
   const size_t n = P.size();
   pts_.resize(n);
-  // Split the c axis in units comparable to space: c_scale, or the spread ratio.
-  double clo = INFINITY, chi = -INFINITY, plo = INFINITY, phi = -INFINITY;
-  for (size_t i = 0; i < n; ++i) {
-    pts_[i] = {P[i].x, P[i].y, P[i].z, c[i]};
-    clo = std::min(clo, c[i]);
-    chi = std::max(chi, c[i]);
-    for (int k = 0; k < 3; ++k) { plo = std::min(plo, P[i][k]); phi = std::max(phi, P[i][k]); }
-  }
-  const double cscale = (c_scale > 0 && std::isfinite(c_scale)) ? c_scale
-                        : (n && chi > clo && phi > plo) ? (phi - plo) / (chi - clo)
-                                                        : 1.0;
+  for (size_t i = 0; i < n; ++i) pts_[i] = {P[i].x, P[i].y, P[i].z, c[i]};
+  // Split the c axis in units comparable to space (the window's shape).
+  const double cscale = (c_scale > 0 && std::isfinite(c_scale)) ? c_scale : 1.0;
   order_.resize(n);
   for (size_t i = 0; i < n; ++i) order_[i] = static_cast<uint32_t>(i);
   if (n == 0) return;
-  nodes_.reserve(2 * n / std::max(1, leaf_size) + 2);
+  nodes_.reserve(medianTreeNodes(n, std::max(1, leaf_size)));
   build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cscale);
   // Store the points in tree order for cache-friendly leaves.
   std::vector<std::array<double, 4>> sorted(n);

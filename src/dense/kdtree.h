@@ -42,11 +42,11 @@ extern template class PointIndex<4>;
 class WindowSumTree {
  public:
   // P: positions, c: values (same length). A node splits its longest axis,
-  // c measured as c · c_scale lengths: pass h_g / h_c, the window's shape,
-  // so that nodes come out window-shaped and a window's boundary cuts few
-  // of them (the 1M Hotend mesh's mean shift 8.5 -> 2.3 s against the
-  // spread ratio). c_scale 0: the ratio of the spatial to the c spread.
-  WindowSumTree(const std::vector<Vec3>& P, const std::vector<double>& c, double c_scale = 0, int leaf_size = 8);
+  // c measured as c · c_scale lengths: pass h_g / h_c, the window's shape
+  // (positive; anything else counts as 1), so that nodes come out
+  // window-shaped and a window's boundary cuts few of them (the 1M Hotend
+  // mesh's mean shift 8.5 -> 2.3 s against the spread ratio it replaced).
+  WindowSumTree(const std::vector<Vec3>& P, const std::vector<double>& c, double c_scale, int leaf_size = 8);
   struct Sum {
     double count = 0;
     Vec3 p{};

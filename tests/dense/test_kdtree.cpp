@@ -53,9 +53,9 @@ TEST(WindowSumTree, WindowSumsMatchBruteForce) {
     P[i] = {u(rng), u(rng), u(rng)};
     c[i] = cu(rng);
   }
-  // Split by the spread ratio (c_scale 0) and window-shaped (a fixed ratio,
-  // as the mean shift passes h_g / h_c): the same sums.
-  for (double c_scale : {0.0, 0.05, 20.0}) {
+  // Whatever the c scale the tree splits by (the mean shift passes
+  // h_g / h_c): the same sums.
+  for (double c_scale : {0.05, 1.0, 20.0}) {
     const dense::WindowSumTree tree(P, c, c_scale);
     for (int q = 0; q < 100; ++q) {
       const Vec3 y{u(rng), u(rng), u(rng)};
@@ -79,6 +79,6 @@ TEST(WindowSumTree, WindowSumsMatchBruteForce) {
     const auto all = tree.window({0.5, 0.5, 0.5}, 0, 10, 10);
     EXPECT_EQ(all.count, double(P.size()));
   }
-  const dense::WindowSumTree none({}, {});
+  const dense::WindowSumTree none({}, {}, 1.0);
   EXPECT_EQ(none.window({0, 0, 0}, 0, 1, 1).count, 0.0);
 }
