@@ -172,6 +172,10 @@ void sparseParams(List& l) {
   l.boolean(F(sparse, recover_curved), {}, "cadseg §4: recover curved surfaces the transform misses");
   l.count(F(sparse, recover_min_patches), {}, 1, kCount, "patches", "cadseg §4: patches a recovered chain needs");
   l.count(F(sparse, recover_seed_patches), {}, 1, kCount, "patches", "cadseg §4: seed patches for recovery growth");
+  l.real(F(sparse, recover_seed_radii), {}, {}, 0, 1000, "radii",
+        "cadseg §4: a recovered seed spans this many of its fitted radii along its axis, or its whole chain (0 = off)");
+  l.boolean(F(sparse, recover_blends), {},
+            "cadseg §4: a seed that fits a cylinder only while short is tried as a sphere or torus");
   l.count(F(sparse, min_fit_vertices), {}, 1, kCount, "vertices", "cadseg §4: vertices a curved fit needs");
   l.boolean(F(sparse, dense_patches), {}, "cadseg §4.1: dense faces form patches of their own");
   l.count(F(sparse, dense_plane_min_faces), {}, 1, kCount, "faces", "cadseg §4.1: faces a dense patch needs to be a plane");

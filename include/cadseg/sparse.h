@@ -90,6 +90,18 @@ struct SparseParams {
   //   recover_seed_patches adjacent patches, largest first.
   uint32_t recover_min_patches = 3;
   uint32_t recover_seed_patches = 10;
+  // A seed that fits is kept only once it spans this many of its fitted
+  // radii along its axis (or holds all the chain it can reach); it grows
+  // to that span and must fit again. Any smooth surface is a cylinder over
+  // a short enough piece, and a fixed patch count is a short piece at a
+  // fine tessellation (0: the patch count alone).
+  double recover_seed_radii = 2.0;
+  // recover_blends: a seed that fitted a cylinder or cone only while short
+  //   is tried as a sphere, then a torus (fits of its vertices within the
+  //   typing tolerance, every patch on it), grown over the patches on that
+  //   surface and refitted while it grows (at most check_rounds times).
+  //   Keeps a finely meshed blend in §4 instead of passing its faces to §5.
+  bool recover_blends = true;
   // Failed seed sets per chain before it is given up: at most
   // max(recover_max_failed, chain patches / recover_failed_share) (>= 1).
   uint32_t recover_max_failed = 32;
@@ -166,13 +178,13 @@ struct SparseResult {
   // Per face: index into regions, or -1 (dense face not claimed, or a sparse
   // face in no region: see unassigned_sparse).
   std::vector<int32_t> region_of_face;
-  std::vector<Region> regions;     // planes, cylinders, cones; fits in the scaled frame
+  std::vector<Region> regions;     // planes, cylinders, cones (spheres, tori: recover_blends); scaled frame
   std::vector<uint32_t> unassigned_sparse;
   size_t initial_patches = 0;      // §4.1 patches (incl. unmerged single faces)
   size_t hough_planes = 0;         // §4.2 accepted Gauss-sphere planes
   size_t hough_capped = 0;         // of which accepted at the sample cap
   size_t hough_samples = 0;        // samples drawn in all
-  size_t recovered = 0;            // curved regions found by recover_curved
+  size_t recovered = 0;            // curved regions found by recover_curved (blends included)
   double facet_step_deg = 0;       // the mesh's facet step above α_angle (0: none found)
   double alpha_angle_used_deg = 0; // α_angle after facet_step_factor
 };

@@ -11,23 +11,95 @@
 
 namespace cadseg::sparse_detail {
 
-// A group from patches with their least-squares Gauss plane; registered
-// when the check keeps it.
-bool SparseRun::tryGroup(const std::vector<uint32_t>& members, uint32_t num_planes) {
+// A group from patches with their least-squares Gauss plane, checked like
+// a §4.3 group; out holds it when the check keeps it (not registered).
+bool SparseRun::testGroup(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
   std::vector<Vec3> nrm;
   for (uint32_t q : members) nrm.push_back(P_.normal[q]);
   GaussPlane fake;
   if (!fitGaussPlane(nrm, fake.n, fake.rho, prm_.gauss_plane_min_spread)) return false;
   fake.points = members;
   current_ = &fake;
-  CurvedGroup g{members, num_planes, SurfaceType::Cylinder, {}};
-  const bool kept = checkGroup(g) && g.patches.size() >= prm_.recover_min_patches;
+  out = CurvedGroup{members, num_planes, SurfaceType::Cylinder, {}};
+  const bool kept = checkGroup(out) && out.patches.size() >= prm_.recover_min_patches;
   current_ = nullptr;
-  if (!kept) return false;
+  return kept;
+}
+
+void SparseRun::registerGroup(CurvedGroup&& g) {
   for (uint32_t q : g.patches) curved_[q] = 1;
   ++res_.recovered;
   groups_.push_back(std::move(g));
+}
+
+bool SparseRun::tryGroup(const std::vector<uint32_t>& members, uint32_t num_planes) {
+  CurvedGroup g;
+  if (!testGroup(members, num_planes, g)) return false;
+  registerGroup(std::move(g));
   return true;
+}
+
+// A cylinder's or cone's radius at the group (its first vertex's distance
+// to the axis).
+double SparseRun::localRadius(const CurvedGroup& g) const {
+  const Vec3 v = mesh_.positions[mesh_.triangles[P_.faces[g.patches[0]][0]][0]] - g.fit.point;
+  return norm(v - g.fit.axis * dot(v, g.fit.axis));
+}
+
+// The group's span along its axis, in local radii.
+double SparseRun::axialSpanInRadii(const CurvedGroup& g) const {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (uint32_t q : g.patches)
+    for (uint32_t f : P_.faces[q])
+      for (uint32_t w : mesh_.triangles[f]) {
+        const double t = dot(mesh_.positions[w] - g.fit.point, g.fit.axis);
+        lo = std::min(lo, t), hi = std::max(hi, t);
+      }
+  const double r = localRadius(g);
+  return r > 0 ? (hi - lo) / r : HUGE_VAL;
+}
+
+// A seed that fitted a cylinder while short but not once long enough is a
+// piece of a doubly curved surface: a sphere or a torus when one fits its
+// vertices, then grown over the patches on it (refitted while it grows).
+bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
+  std::vector<Vec3> pts, nrm;
+  regionPoints(facesOf(members), pts, nrm);
+  if (pts.size() < prm_.min_fit_vertices) return false;
+  Vec3 lo = pts[0], hi = pts[0];
+  for (const Vec3& p : pts)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  // typeCurved's tolerance: the fit's RMS against the seed's box diagonal.
+  const double tol = std::max(prm_.fit_abs_tol, prm_.type_tol_scale * prm_.fit_rel_tol * norm(hi - lo));
+  for (SurfaceType type : {SurfaceType::Sphere, SurfaceType::Torus}) {
+    auto fit = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& n) {
+      return type == SurfaceType::Sphere ? fitSphere(p) : fitTorus(p, n);
+    };
+    const auto f = fit(pts, nrm);
+    if (!f || !(f->rms <= tol)) continue;
+    bool on = true;
+    for (uint32_t q : members)
+      if (!(relativeDeviation(P_.faces[q], f->prim) <= 1.0)) { on = false; break; }
+    if (!on) continue;
+    out = CurvedGroup{members, num_planes, type, f->prim};
+    for (uint32_t round = 0; round < prm_.check_rounds && growGroup(out.patches, out.fit); ++round) {
+      std::vector<Vec3> gp, gn;
+      regionPoints(facesOf(out.patches), gp, gn);
+      // A stride subsample bounds the refit on a large blend.
+      const size_t stride = std::max<size_t>(1, gp.size() / (4 * size_t(prm_.fit_max_points)));
+      std::vector<Vec3> sp, sn;
+      for (size_t i = 0; i < gp.size(); i += stride) sp.push_back(gp[i]), sn.push_back(gn[i]);
+      const auto g2 = fit(sp, sn);
+      if (!g2) break;
+      bool still = true;
+      for (uint32_t q : out.patches)
+        if (!(relativeDeviation(P_.faces[q], g2->prim) <= 1.0)) { still = false; break; }
+      if (!still) break;
+      out.fit = g2->prim;
+    }
+    return out.patches.size() >= prm_.recover_min_patches;
+  }
+  return false;
 }
 
 // Several surfaces in one chain: grow from seeds of a few patches, largest
@@ -35,6 +107,16 @@ bool SparseRun::tryGroup(const std::vector<uint32_t>& members, uint32_t num_plan
 // bulk of a blend's chain) seed no more; failed attempts per chain are
 // capped at max(recover_max_failed, chain size / recover_failed_share).
 // Both bound the fits.
+//
+// A seed that fits is accepted only once it spans recover_seed_radii of
+// its radius, or all of the chain it can reach: any smooth surface lies
+// within the tolerance τ of a cylinder over a short enough piece (a torus
+// of major radius R over a length sqrt(8 R τ)), and recover_seed_patches
+// patches are a short piece on a finely meshed blend, where each triangle
+// is a patch of its own. So the seed grows, breadth first, until it spans
+// that many radii along the fitted axis (the direction a torus bends
+// away in), and the longer seed must fit too; when it does not, it is
+// tried as a sphere or torus (recover_blends, tryBlend).
 void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) {
   std::vector<uint32_t>&rem = rem_, &seen = seen_;
   uint32_t &rem_stamp = rem_stamp_, &seed_stamp = seed_stamp_;
@@ -44,21 +126,62 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
   for (uint32_t q : chain) rem[q] = rem_stamp;
   size_t failed = 0;
   const size_t max_failed = std::max<size_t>(prm_.recover_max_failed, chain.size() / prm_.recover_failed_share);
+  std::vector<uint32_t> set, sorted;
   for (uint32_t seed : order) {
     if (curved_[seed] || rem[seed] != rem_stamp) continue;
-    std::vector<uint32_t> set{seed};
+    set.assign(1, seed);
     ++seed_stamp;
     seen[seed] = seed_stamp;
-    for (size_t i = 0; i < set.size() && set.size() < prm_.recover_seed_patches; ++i)
-      for (uint32_t b : P_.nbrs[set[i]]) {
-        if (rem[b] != rem_stamp || curved_[b] || seen[b] == seed_stamp) continue;
-        seen[b] = seed_stamp;
-        set.push_back(b);
-        if (set.size() >= prm_.recover_seed_patches) break;
+    // Breadth first over the chain's free patches; `head` is the patch
+    // whose neighbours are being taken (kept when a stop cuts it short).
+    // With an axis set, lo / hi track the set's span along it.
+    size_t head = 0;
+    const Primitive* along = nullptr;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    auto extend = [&](uint32_t q) {
+      if (!along) return;
+      for (uint32_t f : P_.faces[q])
+        for (uint32_t w : mesh_.triangles[f]) {
+          const double t = dot(mesh_.positions[w] - along->point, along->axis);
+          lo = std::min(lo, t), hi = std::max(hi, t);
+        }
+    };
+    auto take = [&](auto&& enough) {
+      while (head < set.size() && !enough()) {
+        bool stopped = false;
+        for (uint32_t b : P_.nbrs[set[head]]) {
+          if (rem[b] != rem_stamp || curved_[b] || seen[b] == seed_stamp) continue;
+          seen[b] = seed_stamp;
+          set.push_back(b);
+          extend(b);
+          if ((stopped = enough())) break;
+        }
+        if (!stopped) ++head;
       }
+    };
+    take([&] { return set.size() >= prm_.recover_seed_patches; });
     if (set.size() < prm_.recover_min_patches) continue;
-    std::sort(set.begin(), set.end());
-    if (!tryGroup(set, num_planes)) {
+    sorted.assign(set.begin(), set.end());
+    std::sort(sorted.begin(), sorted.end());
+    CurvedGroup g;
+    bool kept = testGroup(sorted, num_planes, g);
+    const double k = prm_.recover_seed_radii;
+    if (kept && k > 0 && head < set.size() && axialSpanInRadii(g) < k) {
+      const Primitive fit = g.fit;
+      along = &fit;
+      for (uint32_t q : set) extend(q);
+      const double need = k * localRadius(g);
+      take([&] { return hi - lo >= need; });
+      sorted.assign(set.begin(), set.end());
+      std::sort(sorted.begin(), sorted.end());
+      // The longer seed must fit, and still span the radii (unless it is
+      // all the chain could give).
+      kept = testGroup(sorted, num_planes, g) && (head >= set.size() || axialSpanInRadii(g) >= k);
+      if (!kept && prm_.recover_blends) kept = tryBlend(sorted, num_planes, g);
+    }
+    if (kept) {
+      registerGroup(std::move(g));
+    } else {
       for (uint32_t q : set)
         if (q >= P_.num_sparse || q == seed) rem[q] = 0;
       if (++failed > max_failed) break;

@@ -91,6 +91,8 @@ std::optional<FitResult> SparseRun::fitRegion(SurfaceType type, const std::vecto
   if (type == SurfaceType::Plane) f = fitPlane(pts);
   else if (type == SurfaceType::Cylinder) f = fitCylinder(pts, nrm, hint, prm_.fit_max_points);
   else if (type == SurfaceType::Cone) f = fitCone(pts, nrm, hint, prm_.fit_max_points);
+  else if (type == SurfaceType::Sphere) f = fitSphere(pts);
+  else if (type == SurfaceType::Torus) f = fitTorus(pts, nrm);
   if (!f && type == SurfaceType::Plane && !faces.empty()) {
     // A single sliver: its own plane.
     FitResult r;

@@ -45,7 +45,12 @@ class SparseRun {
   std::optional<std::vector<uint32_t>> onPlane(const GaussPlane& gp, uint32_t index);
   // recover.cpp
   void recoverCurved(uint32_t num_planes);
+  bool testGroup(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out);
+  void registerGroup(CurvedGroup&& g);
   bool tryGroup(const std::vector<uint32_t>& members, uint32_t num_planes);
+  double localRadius(const CurvedGroup& g) const;
+  bool tryBlend(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out);
+  double axialSpanInRadii(const CurvedGroup& g) const;
   void recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes);
   // regions.cpp
   struct Cand {
