@@ -98,8 +98,10 @@ struct SparseParams {
   double recover_seed_radii = 2.0;
   // recover_blends: a seed that fitted a cylinder or cone only while short
   //   is tried as a sphere, then a torus (fits of its vertices within the
-  //   typing tolerance, every patch on it), grown over the patches on that
-  //   surface and refitted while it grows (at most check_rounds times).
+  //   typing tolerance, every patch on it; patches off it dropped and the
+  //   rest refitted, as check_rounds / keep_share say), grown over the
+  //   patches on that surface and refitted while it grows (at most
+  //   check_rounds times).
   //   Keeps a finely meshed blend in §4 instead of passing its faces to §5.
   bool recover_blends = true;
   // Failed seed sets per chain before it is given up: at most

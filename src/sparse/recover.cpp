@@ -61,27 +61,43 @@ double SparseRun::axialSpanInRadii(const CurvedGroup& g) const {
 
 // A seed that fitted a cylinder while short but not once long enough is a
 // piece of a doubly curved surface: a sphere or a torus when one fits its
-// vertices, then grown over the patches on it (refitted while it grows).
+// vertices (the patches off it dropped, as checkGroup does), then grown
+// over the patches on it (refitted while it grows).
 bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
-  std::vector<Vec3> pts, nrm;
-  regionPoints(facesOf(members), pts, nrm);
-  if (pts.size() < prm_.min_fit_vertices) return false;
-  Vec3 lo = pts[0], hi = pts[0];
-  for (const Vec3& p : pts)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  // typeCurved's tolerance: the fit's RMS against the seed's box diagonal.
-  const double tol = std::max(prm_.fit_abs_tol, prm_.type_tol_scale * prm_.fit_rel_tol * norm(hi - lo));
+  std::vector<uint32_t> cur = members;
   for (SurfaceType type : {SurfaceType::Sphere, SurfaceType::Torus}) {
     auto fit = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& n) {
       return type == SurfaceType::Sphere ? fitSphere(p) : fitTorus(p, n);
     };
-    const auto f = fit(pts, nrm);
-    if (!f || !(f->rms <= tol)) continue;
-    bool on = true;
-    for (uint32_t q : members)
-      if (!(relativeDeviation(P_.faces[q], f->prim) <= 1.0)) { on = false; break; }
-    if (!on) continue;
-    out = CurvedGroup{members, num_planes, type, f->prim};
+    // As checkGroup: at most check_rounds fits, the patches off the
+    // surface dropped each time; no surface when fewer than keep_share of
+    // the patches stay on it.
+    cur = members;
+    std::optional<FitResult> f;
+    bool clean = false;
+    for (uint32_t round = 0; round < prm_.check_rounds && !clean; ++round) {
+      std::vector<Vec3> pts, nrm;
+      regionPoints(facesOf(cur), pts, nrm);
+      if (pts.size() < prm_.min_fit_vertices) break;
+      Vec3 lo = pts[0], hi = pts[0];
+      for (const Vec3& p : pts)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+      // typeCurved's tolerance: the fit's RMS against the set's box diagonal.
+      const double tol = std::max(prm_.fit_abs_tol, prm_.type_tol_scale * prm_.fit_rel_tol * norm(hi - lo));
+      f = fit(pts, nrm);
+      if (!f) break;
+      std::vector<uint32_t> keep;
+      for (uint32_t q : cur)
+        if (relativeDeviation(P_.faces[q], f->prim) <= 1.0) keep.push_back(q);
+      if (keep.size() == cur.size()) {
+        clean = f->rms <= tol;
+        break;
+      }
+      if (double(keep.size()) < prm_.keep_share * double(cur.size())) break;
+      cur.swap(keep);
+    }
+    if (!clean || cur.size() < prm_.recover_min_patches) continue;
+    out = CurvedGroup{cur, num_planes, type, f->prim};
     for (uint32_t round = 0; round < prm_.check_rounds && growGroup(out.patches, out.fit); ++round) {
       std::vector<Vec3> gp, gn;
       regionPoints(facesOf(out.patches), gp, gn);
@@ -97,7 +113,7 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
       if (!still) break;
       out.fit = g2->prim;
     }
-    return out.patches.size() >= prm_.recover_min_patches;
+    return true;
   }
   return false;
 }
