@@ -65,6 +65,12 @@ struct CurvedGroup {
   Primitive fit;
 };
 
+// Distance of x to the axis of a cylinder's or cone's primitive.
+inline double axisDistance(const Primitive& prim, const Vec3& x) {
+  const Vec3 v = x - prim.point;
+  return norm(v - prim.axis * dot(v, prim.axis));
+}
+
 // accept(group): types and fits a group, may drop patches from it (they
 // stay candidates for later circles); false: the group is no curved surface
 // and all its patches stay candidates. Without a callback every group is

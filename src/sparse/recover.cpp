@@ -42,19 +42,21 @@ bool SparseRun::tryGroup(const std::vector<uint32_t>& members, uint32_t num_plan
 // A cylinder's or cone's radius at the group (its first vertex's distance
 // to the axis).
 double SparseRun::localRadius(const CurvedGroup& g) const {
-  const Vec3 v = mesh_.positions[mesh_.triangles[P_.faces[g.patches[0]][0]][0]] - g.fit.point;
-  return norm(v - g.fit.axis * dot(v, g.fit.axis));
+  return axisDistance(g.fit, mesh_.positions[mesh_.triangles[P_.faces[g.patches[0]][0]][0]]);
+}
+
+void SparseRun::spanAlong(uint32_t q, const Primitive& prim, double& lo, double& hi) const {
+  for (uint32_t f : P_.faces[q])
+    for (uint32_t w : mesh_.triangles[f]) {
+      const double t = dot(mesh_.positions[w] - prim.point, prim.axis);
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
 }
 
 // The group's span along its axis, in local radii.
 double SparseRun::axialSpanInRadii(const CurvedGroup& g) const {
   double lo = HUGE_VAL, hi = -HUGE_VAL;
-  for (uint32_t q : g.patches)
-    for (uint32_t f : P_.faces[q])
-      for (uint32_t w : mesh_.triangles[f]) {
-        const double t = dot(mesh_.positions[w] - g.fit.point, g.fit.axis);
-        lo = std::min(lo, t), hi = std::max(hi, t);
-      }
+  for (uint32_t q : g.patches) spanAlong(q, g.fit, lo, hi);
   const double r = localRadius(g);
   return r > 0 ? (hi - lo) / r : HUGE_VAL;
 }
@@ -64,7 +66,7 @@ double SparseRun::axialSpanInRadii(const CurvedGroup& g) const {
 // vertices (the patches off it dropped, as checkGroup does), then grown
 // over the patches on it (refitted while it grows).
 bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
-  std::vector<uint32_t> cur = members;
+  std::vector<uint32_t> cur;
   for (SurfaceType type : {SurfaceType::Sphere, SurfaceType::Torus}) {
     auto fit = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& n) {
       return type == SurfaceType::Sphere ? fitSphere(p) : fitTorus(p, n);
@@ -79,11 +81,7 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
       std::vector<Vec3> pts, nrm;
       regionPoints(facesOf(cur), pts, nrm);
       if (pts.size() < prm_.min_fit_vertices) break;
-      Vec3 lo = pts[0], hi = pts[0];
-      for (const Vec3& p : pts)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-      // typeCurved's tolerance: the fit's RMS against the set's box diagonal.
-      const double tol = std::max(prm_.fit_abs_tol, prm_.type_tol_scale * prm_.fit_rel_tol * norm(hi - lo));
+      const double tol = typeTolerance(pts);  // the fit's RMS, as typeCurved's
       f = fit(pts, nrm);
       if (!f) break;
       std::vector<uint32_t> keep;
@@ -155,12 +153,7 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
     const Primitive* along = nullptr;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     auto extend = [&](uint32_t q) {
-      if (!along) return;
-      for (uint32_t f : P_.faces[q])
-        for (uint32_t w : mesh_.triangles[f]) {
-          const double t = dot(mesh_.positions[w] - along->point, along->axis);
-          lo = std::min(lo, t), hi = std::max(hi, t);
-        }
+      if (along) spanAlong(q, *along, lo, hi);
     };
     auto take = [&](auto&& enough) {
       while (head < set.size() && !enough()) {

@@ -39,6 +39,11 @@ class SparseRun {
   }
   std::vector<uint32_t> facesOf(const std::vector<uint32_t>& patches) const;
   Typed typeCurved(const std::vector<uint32_t>& faces, const GaussPlane& g);
+  // typeCurved's RMS tolerance for points pts: max(fit_abs_tol,
+  // type_tol_scale * fit_rel_tol * their box diagonal).
+  double typeTolerance(const std::vector<Vec3>& pts) const;
+  // Widens [lo, hi] to the projections of patch q's vertices on prim's axis.
+  void spanAlong(uint32_t q, const Primitive& prim, double& lo, double& hi) const;
   double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const;
   bool growGroup(std::vector<uint32_t>& members, const Primitive& prim);
   bool checkGroup(CurvedGroup& g);

@@ -109,7 +109,7 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
   Typed none;
   // Too few vertices determine nothing (two triangles always fit a cylinder).
   if (pts.size() < prm.min_fit_vertices) return none;
-  const double tol = std::max(prm.fit_abs_tol, prm.type_tol_scale * prm.fit_rel_tol * diagonalOf(pts));
+  const double tol = typeTolerance(pts);
   Typed t;
   auto take = [&](const std::optional<FitResult>& f, SurfaceType ty) {
     t.type = ty;
@@ -146,6 +146,10 @@ Typed SparseRun::typeCurved(const std::vector<uint32_t>& faces, const GaussPlane
   return t;
 }
 
+double SparseRun::typeTolerance(const std::vector<Vec3>& pts) const {
+  return std::max(prm_.fit_abs_tol, prm_.type_tol_scale * prm_.fit_rel_tol * diagonalOf(pts));
+}
+
 // Largest distance of the vertices of faces to prim, relative to the
 // tolerance for their size (> 1: off the surface). Callers only compare it
 // with 1, so the first vertex beyond 1 ends the scan (its value is
@@ -156,10 +160,8 @@ double SparseRun::relativeDeviation(const std::vector<uint32_t>& faces, const Pr
   // Size: the patch's diagonal, but at most the local radius of a curved
   // surface (a long facet must not loosen the test across the surface).
   double size = bounds(mesh_, faces).diagonal();
-  if (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone) {
-    const Vec3 v = mesh_.positions[mesh_.triangles[faces[0]][0]] - prim.point;
-    size = std::min(size, norm(v - prim.axis * dot(v, prim.axis)));
-  }
+  if (prim.type == SurfaceType::Cylinder || prim.type == SurfaceType::Cone)
+    size = std::min(size, axisDistance(prim, mesh_.positions[mesh_.triangles[faces[0]][0]]));
   const double tol = std::max(prm_.fit_abs_tol, prm_.fit_rel_tol * size);
   double dev = 0;
   for (uint32_t f : faces)
