@@ -45,7 +45,7 @@ struct Fixture {
     for (uint32_t f = 0; f < mesh.numFaces(); ++f) faces.push_back(f);
     group.assign(mesh.numFaces(), 0);
     H = meanCurvature(mesh, adj, fm, faces, group);
-    P = fm.centroid;
+    P = faceCentroids(mesh);
     l_m = bounds(mesh).longestEdge();
   }
 };

@@ -138,16 +138,21 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   // §3: sparse / dense.
   report("split");
   auto t0 = std::chrono::steady_clock::now();
-  const SplitResult split = splitSparseDense(s, adj, metrics, params.split);
-  out.stats.T_c = seconds(t0);
-  out.dense.assign(nf, 0);
-  for (size_t c = 0; c < nf; ++c) out.dense[cm.input_face[c]] = split.dense[c];
-  // The dense region §4 leaves to §5: the dense side, less the
-  // large-triangle blends of the doubly-curved test unless asked
-  // (PipelineParams::doubly_curved_to_dense). f_d counts it (Table 1).
-  std::vector<uint8_t> to_dense = split.dense;
-  if (!params.doubly_curved_to_dense)
-    for (uint32_t f : split.doubly_curved) to_dense[f] = 0;
+  std::vector<uint8_t> to_dense;
+  {
+    // Scoped: log m and the sorted order (13 bytes per face) are §3's alone,
+    // freed before the later stages' peaks.
+    const SplitResult split = splitSparseDense(s, adj, metrics, params.split);
+    out.stats.T_c = seconds(t0);
+    out.dense.assign(nf, 0);
+    for (size_t c = 0; c < nf; ++c) out.dense[cm.input_face[c]] = split.dense[c];
+    // The dense region §4 leaves to §5: the dense side, less the
+    // large-triangle blends of the doubly-curved test unless asked
+    // (PipelineParams::doubly_curved_to_dense). f_d counts it (Table 1).
+    to_dense = split.dense;
+    if (!params.doubly_curved_to_dense)
+      for (uint32_t f : split.doubly_curved) to_dense[f] = 0;
+  }
   for (uint8_t d : to_dense) out.stats.f_d += d;
 
   // §4: planes, cylinders, cones (and dense faces glued to planar patches).

@@ -42,10 +42,18 @@ void preferHugePages(char** argv) {
 // anew: clear_page was 8% of a 1M-triangle run's samples): arrays up to
 // 32 MB (glibc's largest mmap threshold) come from the heap, and the heap is
 // not trimmed. Only the process's own peak is held, as it would be anyway.
+//
+// One malloc arena for all threads: with an arena per thread, what a TBB
+// worker freed (its fit's point arrays) stayed in its arena while the main
+// thread grew the other to its own peak, 17-21 MB more peak RSS at 1M
+// triangles (bench/README.md) at no measured gain in time on 2 cores. A
+// user's MALLOC_ARENA_MAX or glibc.malloc.arena_max is kept.
 void keepFreedMemory() {
 #if defined(__linux__) && defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  const char* t = std::getenv("GLIBC_TUNABLES");
+  if (!std::getenv("MALLOC_ARENA_MAX") && !(t && std::strstr(t, "glibc.malloc.arena_max"))) mallopt(M_ARENA_MAX, 1);
 #endif
 }
 

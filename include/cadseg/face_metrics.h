@@ -16,14 +16,30 @@
 namespace cadseg {
 
 struct FaceMetrics {
-  std::vector<Vec3> normal;    // unit; zero for a zero-area face
-  std::vector<double> area;    // triangle area (mesh units squared)
-  std::vector<Vec3> centroid;  // mean of the three corners
+  std::vector<Vec3> normal;  // unit; zero for a zero-area face
+  std::vector<double> area;  // triangle area (mesh units squared)
+
+  // Mean of the three corners (faceCentroid's value).
+  Vec3 centroid(size_t f) const {
+    const Tri& t = triangles[f];
+    return (positions[t[0]] + positions[t[1]] + positions[t[2]]) / 3.0;
+  }
   // Squared edge lengths: edge c runs from corner c to corner (c + 1) % 3.
   // Squared so that comparisons (shortest, longest) need no sqrt.
-  std::vector<std::array<double, 3>> edge2;
-
+  std::array<double, 3> edge2(size_t f) const {
+    const Tri& t = triangles[f];
+    return {norm2(positions[t[1]] - positions[t[0]]), norm2(positions[t[2]] - positions[t[1]]),
+            norm2(positions[t[0]] - positions[t[2]])};
+  }
   size_t size() const { return normal.size(); }
+
+  // Centroids and edges are computed from the mesh's arrays on each call
+  // (tables of them were 48 bytes per face, 39 MB at 810k faces, for values
+  // that cost three loads and a sum): the mesh faceMetrics() was given must
+  // outlive this table, its arrays neither changed nor reallocated (moving
+  // the Mesh keeps them).
+  const Vec3* positions = nullptr;
+  const Tri* triangles = nullptr;
 };
 
 // O(faces), parallel; the result does not depend on the thread count.

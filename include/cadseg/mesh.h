@@ -8,6 +8,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "cadseg/vec.h"
@@ -35,7 +36,7 @@ struct Bounds {
 
 Bounds bounds(const Mesh& mesh);
 // The box of the corners of the given faces (ids < numFaces(); empty for none).
-Bounds bounds(const Mesh& mesh, const std::vector<uint32_t>& faces);
+Bounds bounds(const Mesh& mesh, std::span<const uint32_t> faces);
 
 // Maps input coordinates to the scaled frame of paper §3 (bounding box's
 // longest edge = 1, min corner at the origin): x_s = (x - origin) * scale.

@@ -22,7 +22,7 @@ void logMetricFromMetrics(const FaceMetrics& fm, std::vector<double>& log_m, std
   log_m.resize(nf);
   if (degenerate) degenerate->clear();
   for (size_t f = 0; f < nf; ++f) {
-    const auto& q = fm.edge2[f];
+    const auto q = fm.edge2(f);
     const double qmin = std::min({q[0], q[1], q[2]}), qmax = std::max({q[0], q[1], q[2]});
     const double ar = fm.area[f];
     double lm = kDegenerateLogM;

@@ -106,7 +106,7 @@ void sideOfLeftOut(const FaceMetrics& fm, const Adjacency& adj, const SplitParam
       int cd = 0, cs = 0;
       adj.forEachNeighbour(f, [&](uint32_t g, uint32_t he_f, uint32_t) {
         if (!decided[g]) return;
-        const double len = std::sqrt(fm.edge2[f][he_f % 3]);  // the shared edge
+        const double len = std::sqrt(fm.edge2(f)[he_f % 3]);  // the shared edge
         if (r.dense[g]) { wd += len; ++cd; } else { ws += len; ++cs; }
       });
       if (cd + cs == 0) { rest.push_back(f); continue; }
@@ -136,7 +136,7 @@ SplitResult splitSparseDense(const Mesh& scaled, const Adjacency& adj, const Fac
   const size_t nf = scaled.numFaces();
   if (adj.pair.size() != 3 * nf)
     throw Error("split: the adjacency does not belong to this mesh (rebuild it with buildAdjacency)");
-  if (fm.size() != nf || fm.edge2.size() != nf || fm.area.size() != nf)
+  if (fm.size() != nf || fm.area.size() != nf || (nf > 0 && !fm.triangles))
     throw Error("split: the face metrics do not belong to this mesh (rebuild them with faceMetrics)");
   SplitResult r;
   detail::logMetricFromMetrics(fm, r.log_m, &r.degenerate);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cadseg::dense {
 
@@ -24,12 +25,12 @@ std::vector<uint32_t> allFaces(const Mesh& mesh) {
 
 TriangleBvh::TriangleBvh(const Mesh& mesh, int leaf_size) : TriangleBvh(mesh, allFaces(mesh), leaf_size) {}
 
-TriangleBvh::TriangleBvh(const Mesh& mesh, const std::vector<uint32_t>& faces, int leaf_size) : face_(faces) {
-  const size_t n = faces.size();
+TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf_size) : face_(std::move(faces)) {
+  const size_t n = face_.size();
   box_.resize(6 * n);
   std::vector<float> cen(3 * n);
   for (size_t s = 0; s < n; ++s) {
-    const uint32_t f = faces[s];
+    const uint32_t f = face_[s];
     const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
     for (int k = 0; k < 3; ++k) {
       const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});

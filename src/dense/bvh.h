@@ -16,8 +16,9 @@ class TriangleBvh {
   // skip them). Deterministic: median splits on the longest centroid axis.
   explicit TriangleBvh(const Mesh& mesh, int leaf_size = 4);
   // Builds over the listed triangles only (face ids of mesh, each < its face
-  // count); queries return those face ids.
-  TriangleBvh(const Mesh& mesh, const std::vector<uint32_t>& faces, int leaf_size = 4);
+  // count); queries return those face ids. The list is kept: pass a
+  // temporary to move it in (4 bytes per face less at the build's peak).
+  TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf_size = 4);
 
   // Appends to out the triangles whose box meets the axis-aligned box
   // [lo, hi] (no duplicates, in tree order — deterministic).

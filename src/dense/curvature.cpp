@@ -149,13 +149,13 @@ LengthScales lengthScales(const FaceMetrics& fm, const std::vector<uint32_t>& fa
   for (size_t f = 0; f < group.size(); ++f) {
     const int32_t g = group[f];
     if (g < 0) continue;
-    for (int c = 0; c < 3; ++c) ls.sum[g] += std::sqrt(fm.edge2[f][c]);
+    for (double e2 : fm.edge2(f)) ls.sum[g] += std::sqrt(e2);
     ls.count[g] += 3;
   }
   double all_sum = 0;
   size_t all_cnt = 0;
   for (uint32_t f : faces)
-    for (int c = 0; c < 3; ++c, ++all_cnt) all_sum += std::sqrt(fm.edge2[f][c]);
+    for (double e2 : fm.edge2(f)) all_sum += std::sqrt(e2), ++all_cnt;
   ls.fallback = all_cnt ? all_sum / all_cnt : 0.0;
   return ls;
 }
@@ -204,7 +204,7 @@ std::vector<uint32_t> facesWithinReach(const Mesh& scaled, const FaceMetrics& fm
   for (size_t l = 0; l < size.size(); ++l) {
     const double c = size[l];
     for (size_t i = 0; i < faces.size(); ++i) {
-      const Vec3& p = fm.centroid[faces[i]];
+      const Vec3 p = fm.centroid(faces[i]);
       const double r = reach[i];
       for (int64_t x = cell(p.x - r, c); x <= cell(p.x + r, c); ++x)
         for (int64_t y = cell(p.y - r, c); y <= cell(p.y + r, c); ++y)
@@ -241,7 +241,7 @@ std::vector<uint32_t> facesWithinReach(const Mesh& scaled, const FaceMetrics& fm
 // Exact H of face f (sphere radius r); `local` is scratch for the BVH query.
 double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBvh& bvh, uint32_t f, double r,
               const CurvatureParams& params, std::vector<uint32_t>& local) {
-  const Vec3& P = fm.centroid[f];
+  const Vec3 P = fm.centroid(f);
   const Vec3& nf = fm.normal[f];
   // Query once with room for the lifted point (|δ| <= max_lift · r). Where
   // more than max_ball_faces triangles meet it (fine triangles beside the
@@ -332,7 +332,7 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       }
       // Nearest-triangle inside test needs the triangles within reach of
       // the sphere points: a ball of 2r around P.
-      const Vec3& P = fm.centroid[f];
+      const Vec3 P = fm.centroid(f);
       local.clear();
       bvh.queryBall(P, 2 * r, local);
       std::sort(local.begin(), local.end());

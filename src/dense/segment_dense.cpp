@@ -47,7 +47,7 @@ void clusterGroups(const Mesh& scaled, const FaceMetrics& fm, const std::vector<
     std::vector<Vec3> P(mem.size());
     std::vector<double> c(mem.size());
     for (size_t i = 0; i < mem.size(); ++i) {
-      P[i] = fm.centroid[mem[i]];
+      P[i] = fm.centroid(mem[i]);
       c[i] = curvature[mem[i]];
     }
     const double l_m = bounds(scaled, mem).longestEdge();
@@ -88,6 +88,7 @@ DenseResult segmentDense(const Mesh& scaled, const Adjacency& adj, const FaceMet
     res.groups = labelComponents(scaled, adj, key, group);
   else
     res.groups = creaseGroups(adj, fm.normal, dense, mparams.crease_angle_deg, group);
+  std::vector<int32_t>().swap(key);  // before §5.1's peak
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();

@@ -12,15 +12,13 @@ FaceMetrics faceMetrics(const Mesh& mesh) {
   FaceMetrics fm;
   fm.normal.resize(nf);
   fm.area.resize(nf);
-  fm.centroid.resize(nf);
-  fm.edge2.resize(nf);
+  fm.positions = mesh.positions.data();
+  fm.triangles = mesh.triangles.data();
   // Each face writes only its own entries: any thread count gives the same table.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t f = r.begin(); f < r.end(); ++f) {
       fm.normal[f] = faceNormal(mesh, f);
       fm.area[f] = faceArea(mesh, f);
-      fm.centroid[f] = faceCentroid(mesh, f);
-      for (int c = 0; c < 3; ++c) fm.edge2[f][c] = norm2(mesh.corner(f, (c + 1) % 3) - mesh.corner(f, c));
     }
   });
   return fm;

@@ -13,7 +13,7 @@ double Bounds::longestEdge() const {
 
 double Bounds::diagonal() const { return empty ? 0.0 : norm(extent()); }
 
-Bounds bounds(const Mesh& mesh, const std::vector<uint32_t>& faces) {
+Bounds bounds(const Mesh& mesh, std::span<const uint32_t> faces) {
   Bounds b;
   for (uint32_t f : faces)
     for (uint32_t v : mesh.triangles[f]) {

@@ -58,7 +58,7 @@ double estimateFacetStep(const Patches& P, const FaceMetrics& fm, const SparsePa
   auto centroid = [&](uint32_t q) {
     Vec3 c{};
     double a = 0;
-    for (uint32_t f : P.faces[q]) c += fm.centroid[f] * fm.area[f], a += fm.area[f];
+    for (uint32_t f : P.faces[q]) c += fm.centroid(f) * fm.area[f], a += fm.area[f];
     return a > 0 ? c / a : c;
   };
   struct Run {

@@ -43,7 +43,7 @@ Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<u
     shortestSide(mesh, f, side, ratio);
     if (ratio > p.needle_ratio) needle_side[f] = int8_t(side);
   }
-  std::vector<uint32_t> stack;
+  std::vector<uint32_t> stack, members;
   // Pass 0: sparse seeds (paper). Pass 1 (dense_patches): the dense faces
   // left, grown among themselves by the same test.
   for (int pass = 0; pass < 2; ++pass) {
@@ -53,8 +53,8 @@ Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<u
   }
   for (uint32_t seed = 0; seed < F; ++seed) {
     if ((pass == 0) == bool(dense[seed]) || P.patch_of_face[seed] >= 0 || norm2(fnormal[seed]) == 0) continue;
-    const int32_t id = int32_t(P.faces.size());
-    std::vector<uint32_t> members{seed};
+    const int32_t id = int32_t(P.size());
+    members.assign(1, seed);
     P.patch_of_face[seed] = id;
     Vec3 sum = fnormal[seed] * farea[seed];
     double area = farea[seed];
@@ -78,25 +78,30 @@ Patches buildPatches(const Mesh& mesh, const Adjacency& adj, const std::vector<u
       });
     }
     std::sort(members.begin(), members.end());
-    P.faces.push_back(std::move(members));
+    P.faces.push_back(members);
     P.normal.push_back(norm2(n) > 0 ? n : Vec3{0, 0, 1});
     P.area.push_back(area);
   }
   }
-  // Patch adjacency.
-  P.nbrs.assign(P.size(), {});
-  for (uint32_t f = 0; f < F; ++f) {
-    const int32_t a = P.patch_of_face[f];
-    if (a < 0) continue;
-    adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
-      const int32_t b = P.patch_of_face[g];
-      if (b >= 0 && b != a) P.nbrs[a].push_back(uint32_t(b));
-    });
+  P.faces.start.shrink_to_fit();
+  P.faces.ids.shrink_to_fit();
+  P.normal.shrink_to_fit();
+  P.area.shrink_to_fit();
+  // Patch adjacency, patch by patch (each list sorted, unique).
+  P.nbrs.start.reserve(P.size() + 1);
+  std::vector<uint32_t> nb;
+  for (uint32_t a = 0; a < P.size(); ++a) {
+    nb.clear();
+    for (uint32_t f : P.faces[a])
+      adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+        const int32_t b = P.patch_of_face[g];
+        if (b >= 0 && uint32_t(b) != a) nb.push_back(uint32_t(b));
+      });
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    P.nbrs.push_back(nb);
   }
-  for (auto& v : P.nbrs) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-  }
+  P.nbrs.ids.shrink_to_fit();
   return P;
 }
 

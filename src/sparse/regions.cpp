@@ -119,12 +119,12 @@ void SparseRun::growRegions(const std::vector<Primitive>& prims, std::vector<Can
     if (pr.type == SurfaceType::Freeform) continue;
     adj_.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
       if (res_.region_of_face[g] >= 0 || norm2(fm_.normal[g]) == 0) return;
-      const auto& e2 = fm_.edge2[g];
+      const auto e2 = fm_.edge2(g);
       const double longest = std::sqrt(std::max({e2[0], e2[1], e2[2]}));
       const double tol = std::max(prm_.fit_abs_tol, prm_.fit_rel_tol * longest);
       for (uint32_t v : mesh_.triangles[g])
         if (distanceTo(pr, mesh_.positions[v]) > tol) return;
-      if (std::fabs(dot(fm_.normal[g], normalAt(pr, fm_.centroid[g]))) < cos_g) return;
+      if (std::fabs(dot(fm_.normal[g], normalAt(pr, fm_.centroid(g)))) < cos_g) return;
       res_.region_of_face[g] = r;
       queue.push_back(g);
     });

@@ -32,9 +32,9 @@ class SparseRun {
   };
   // Unique vertices of faces (ascending face order of first use) and, for
   // each, the normal of the first face using it.
-  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
+  void regionPoints(std::span<const uint32_t> faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
                     VertexMarks& vm) const;
-  void regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm) {
+  void regionPoints(std::span<const uint32_t> faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm) {
     regionPoints(faces, pts, nrm, marks_);
   }
   std::vector<uint32_t> facesOf(const std::vector<uint32_t>& patches) const;
@@ -44,7 +44,7 @@ class SparseRun {
   double typeTolerance(const std::vector<Vec3>& pts) const;
   // Widens [lo, hi] to the projections of patch q's vertices on prim's axis.
   void spanAlong(uint32_t q, const Primitive& prim, double& lo, double& hi) const;
-  double relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const;
+  double relativeDeviation(std::span<const uint32_t> faces, const Primitive& prim) const;
   bool growGroup(std::vector<uint32_t>& members, const Primitive& prim);
   bool checkGroup(CurvedGroup& g);
   std::optional<std::vector<uint32_t>> onPlane(const GaussPlane& gp, uint32_t index);

@@ -79,7 +79,7 @@ SparseRun::SparseRun(const Mesh& mesh, const Adjacency& adj, const FaceMetrics& 
   marks_.mark.assign(mesh.numVertices(), 0);
 }
 
-void SparseRun::regionPoints(const std::vector<uint32_t>& faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
+void SparseRun::regionPoints(std::span<const uint32_t> faces, std::vector<Vec3>& pts, std::vector<Vec3>& nrm,
                              VertexMarks& vm) const {
   pts.clear();
   nrm.clear();
@@ -155,7 +155,7 @@ double SparseRun::typeTolerance(const std::vector<Vec3>& pts) const {
 // with 1, so the first vertex beyond 1 ends the scan (its value is
 // returned); no vertex list is gathered (a maximum and a box do not care
 // that shared vertices are visited more than once).
-double SparseRun::relativeDeviation(const std::vector<uint32_t>& faces, const Primitive& prim) const {
+double SparseRun::relativeDeviation(std::span<const uint32_t> faces, const Primitive& prim) const {
   if (faces.empty()) return 0.0 / std::max(prm_.fit_abs_tol, 0.0);  // as for no points: 0 / tol
   // Size: the patch's diagonal, but at most the local radius of a curved
   // surface (a long facet must not loosen the test across the surface).
@@ -182,7 +182,7 @@ bool SparseRun::growGroup(std::vector<uint32_t>& members, const Primitive& prim)
   for (size_t i = 0; i < queue.size(); ++i)
     for (uint32_t b : P_.nbrs[queue[i]]) {
       if (curved_[b] || in_group_[b] == group_stamp_) continue;
-      const Vec3& c = fm_.centroid[P_.faces[b][P_.faces[b].size() / 2]];
+      const Vec3 c = fm_.centroid(P_.faces[b][P_.faces[b].size() / 2]);
       if (std::fabs(dot(P_.normal[b], normalAt(prim, c))) < cos_grow) continue;
       if (relativeDeviation(P_.faces[b], prim) > 1.0) continue;
       in_group_[b] = group_stamp_;
@@ -259,7 +259,7 @@ SparseResult segmentSparse(const Mesh& mesh, const Adjacency& adj, const FaceMet
                            const std::vector<uint8_t>& dense, const SparseParams& prm) {
   checkInputs(mesh, adj, dense, prm);
   const size_t F = mesh.numFaces();
-  if (fm.size() != F || fm.area.size() != F || fm.centroid.size() != F)
+  if (fm.size() != F || fm.area.size() != F || (F > 0 && !fm.triangles))
     throw Error("segmentSparse: the face metrics were built for another mesh; call faceMetrics(mesh) first");
   return SparseRun(mesh, adj, fm, dense, prm).run();
 }

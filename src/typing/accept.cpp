@@ -51,7 +51,7 @@ double meanNormalDeviation(const FaceMetrics& fm, const std::vector<uint32_t>& f
   for (uint32_t f : faces) {
     const double a = fm.area[f];
     if (a <= 0) continue;
-    const double c = std::min(1.0, std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid[f]))));
+    const double c = std::min(1.0, std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid(f)))));
     wsum += a * std::acos(c);
     asum += a;
   }
@@ -59,7 +59,7 @@ double meanNormalDeviation(const FaceMetrics& fm, const std::vector<uint32_t>& f
 }
 
 double faceNormalDeg(const FaceMetrics& fm, uint32_t f, const Primitive& pr) {
-  const double c = std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid[f])));
+  const double c = std::fabs(dot(fm.normal[f], normalAt(pr, fm.centroid(f))));
   return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
 }
 

@@ -27,7 +27,7 @@ struct CutCapsule {
   CutCapsule() {
     const FaceMetrics fm = faceMetrics(mesh);
     for (size_t f = 0; f < mesh.numFaces(); ++f) {
-      const double z = fm.centroid[f].z;
+      const double z = fm.centroid(f).z;
       const bool cap = z < 0 || z > 4;
       region.push_back(z < 0 ? 0 : z > 4 ? 5 : 1 + std::min(3, int(z)));
       curvature.push_back(cap ? 1.0 : 0.5);
@@ -89,7 +89,7 @@ TEST(DenseMerge, RegionsThatDoNotTouchStayApart) {
   const FaceMetrics fm = faceMetrics(m);
   std::vector<int32_t> region(m.numFaces());
   for (size_t f = 0; f < m.numFaces(); ++f)
-    region[f] = 2 * (fm.centroid[f].x > 2.5) + (fm.centroid[f].z > 0);
+    region[f] = 2 * (fm.centroid(f).x > 2.5) + (fm.centroid(f).z > 0);
   const std::vector<int32_t> before = region;
   const std::vector<double> H(m.numFaces(), 1.0);
   EXPECT_EQ(dense::mergeSimilarRegions(m, adj, H, fm.area, std::vector<int32_t>(m.numFaces(), 0), {1.0}, region), 2u);
@@ -111,7 +111,7 @@ TEST(DenseNecks, DumbbellIsCutAtItsNeck) {
   std::vector<int32_t> region(B.mesh.numFaces(), 0);
   EXPECT_EQ(dense::splitNecks(B.mesh, adj, 1, 10, region), 2u);
   for (size_t f = 0; f < region.size(); ++f) {
-    const double x = fm.centroid[f].x;
+    const double x = fm.centroid(f).x;
     if (x < 10) {
       EXPECT_EQ(region[f], 0) << f;
     }

@@ -41,7 +41,7 @@ TEST(Hough, FindsAGreatAndASmallCircle) {
     P.faces.push_back({uint32_t(q)});
     P.normal.push_back(pts[q]);
     P.area.push_back(1.0);
-    P.nbrs.emplace_back();
+    P.nbrs.push_back(std::span<const uint32_t>{});  // no neighbours
   }
   P.num_sparse = P.size();
   SparseParams prm;

@@ -1,7 +1,9 @@
 // Paper §4.1 (src/sparse/patches.cpp): planar patches of analytic solids.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "cadseg/adjacency.h"
 #include "cadseg/face_metrics.h"
@@ -43,6 +45,42 @@ TEST(Patches, PrismSidesAreOnePatchEachAndDenseFacesStayOut) {
   const sparse_detail::Patches none =
       sparse_detail::buildPatches(f.mesh, buildAdjacency(f.mesh), dense, fm.normal, fm.area, p);
   EXPECT_EQ(none.size(), 0u);
+}
+
+// The compressed lists (IdLists) against patch_of_face and the mesh's
+// adjacency: each patch lists exactly its faces, ascending; its neighbours
+// are the patches across its edges, ascending, unique, and symmetric.
+TEST(Patches, ListsAgreeWithFacesAndAdjacency) {
+  const Fixture f = filletedBlock();
+  const Adjacency adj = buildAdjacency(f.mesh);
+  const sparse_detail::Patches P = patchesOf(f.mesh);
+  ASSERT_GT(P.size(), 20u);
+  ASSERT_EQ(P.faces.size(), P.size());
+  ASSERT_EQ(P.nbrs.size(), P.size());
+  size_t listed = 0;
+  for (uint32_t q = 0; q < P.size(); ++q) {
+    const auto faces = P.faces[q];
+    ASSERT_FALSE(faces.empty());
+    listed += faces.size();
+    for (size_t i = 0; i < faces.size(); ++i) {
+      EXPECT_EQ(P.patch_of_face[faces[i]], int32_t(q));
+      if (i) EXPECT_LT(faces[i - 1], faces[i]);
+    }
+    std::vector<uint32_t> expect;
+    for (uint32_t fc : faces)
+      adj.forEachNeighbour(fc, [&](uint32_t g, uint32_t, uint32_t) {
+        if (P.patch_of_face[g] != int32_t(q)) expect.push_back(uint32_t(P.patch_of_face[g]));
+      });
+    std::sort(expect.begin(), expect.end());
+    expect.erase(std::unique(expect.begin(), expect.end()), expect.end());
+    const auto nb = P.nbrs[q];
+    EXPECT_EQ(std::vector<uint32_t>(nb.begin(), nb.end()), expect) << "patch " << q;
+    for (uint32_t b : nb) {
+      const auto back = P.nbrs[b];
+      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), q)) << q << " -> " << b;
+    }
+  }
+  EXPECT_EQ(listed, f.mesh.numFaces());  // every face of this all-sparse input in one patch
 }
 
 }  // namespace
