@@ -176,6 +176,8 @@ void sparseParams(List& l) {
         "cadseg §4: a recovered seed spans this many of its fitted radii along its axis, or its whole chain (0 = off)");
   l.boolean(F(sparse, recover_blends), {},
             "cadseg §4: a seed that fits a cylinder only while short is tried as a sphere or torus");
+  l.count(F(sparse, blend_refit_points), {}, 6, kCount, "points",
+          "cadseg §4: a growing blend's refits use a stride subsample of at least this many of its vertices");
   l.count(F(sparse, min_fit_vertices), {}, 1, kCount, "vertices", "cadseg §4: vertices a curved fit needs");
   l.boolean(F(sparse, dense_patches), {}, "cadseg §4.1: dense faces form patches of their own");
   l.count(F(sparse, dense_plane_min_faces), {}, 1, kCount, "faces", "cadseg §4.1: faces a dense patch needs to be a plane");

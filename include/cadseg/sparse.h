@@ -104,6 +104,10 @@ struct SparseParams {
   //   check_rounds times).
   //   Keeps a finely meshed blend in §4 instead of passing its faces to §5.
   bool recover_blends = true;
+  // The blend's refits while it grows run on a stride subsample of its
+  // vertices: stride max(1, vertices / blend_refit_points), so from this
+  // many to fewer than twice this many points (all when fewer); >= 6.
+  uint32_t blend_refit_points = 1600;
   // Failed seed sets per chain before it is given up: at most
   // max(recover_max_failed, chain patches / recover_failed_share) (>= 1).
   uint32_t recover_max_failed = 32;

@@ -100,7 +100,7 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
       std::vector<Vec3> gp, gn;
       regionPoints(facesOf(out.patches), gp, gn);
       // A stride subsample bounds the refit on a large blend.
-      const size_t stride = std::max<size_t>(1, gp.size() / (4 * size_t(prm_.fit_max_points)));
+      const size_t stride = std::max<size_t>(1, gp.size() / prm_.blend_refit_points);
       std::vector<Vec3> sp, sn;
       for (size_t i = 0; i < gp.size(); i += stride) sp.push_back(gp[i]), sn.push_back(gn[i]);
       const auto g2 = fit(sp, sn);

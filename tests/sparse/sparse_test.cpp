@@ -129,6 +129,14 @@ TEST(Sparse, RejectsBadInput) {
   const Mesh m = normalized(B.mesh);
   const Adjacency adj = buildAdjacency(m);
   EXPECT_THROW(segmentSparse(m, adj, std::vector<uint8_t>(3, 0)), Error);
+  const std::vector<uint8_t> sparse(m.numFaces(), 0);
+  EXPECT_NO_THROW(segmentSparse(m, adj, sparse));
+  SparseParams few;
+  few.blend_refit_points = 5;  // a fit needs more points than that
+  EXPECT_THROW(segmentSparse(m, adj, sparse, few), Error);
+  few = {};
+  few.fit_max_points = 5;
+  EXPECT_THROW(segmentSparse(m, adj, sparse, few), Error);
   // Empty mesh: no regions, no crash.
   Mesh e;
   const SparseResult r = segmentSparse(e, buildAdjacency(e), {});
