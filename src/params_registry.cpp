@@ -183,6 +183,10 @@ void sparseParams(List& l) {
   l.count(F(sparse, dense_plane_min_faces), {}, 1, kCount, "faces", "cadseg §4.1: faces a dense patch needs to be a plane");
   l.boolean(F(sparse, merge_coplanar), {}, "cadseg §4: adjacent coplanar plane patches merge");
   l.deg(F(sparse, coplanar_angle_deg), {}, "cadseg §4: coplanar merge normal tolerance");
+  l.deg(F(sparse, coplanar_facet_deg), {},
+        "cadseg §4: planes grow from their largest patch first, face normals within this of it (0 = pairwise chain only)");
+  l.real(F(sparse, coplanar_strip_ratio), {}, {}, 1, 1e12, {},
+         "cadseg §4: patches further apart than coplanar_facet_deg chain only within this area ratio (strips of one arc)");
   l.boolean(F(sparse, grow_regions), {}, "cadseg §4: regions grow into free faces on their surface");
   l.deg(F(sparse, grow_angle_deg), {}, "cadseg §4: growth normal tolerance");
   l.real(F(sparse, fit_abs_tol), {}, {}, 0, 1, "scaled length", "cadseg §4: on-surface tolerance, absolute (scaled mesh)");

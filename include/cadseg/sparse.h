@@ -138,6 +138,18 @@ struct SparseParams {
   //   tolerance) form one plane region.
   bool merge_coplanar = true;
   double coplanar_angle_deg = 10.0;  // and normals within this
+  // coplanar_facet_deg (> 0): planes first, grown from the largest plane
+  //   patches, a patch joining when every face normal is within this of
+  //   its seed's (typing's plane_normal_deg looks at each face too) and its
+  //   vertices on the seed's plane. Then the patches no plane took chain
+  //   pairwise as above, but two whose normals are more than this apart
+  //   only when the larger has at most coplanar_strip_ratio times the
+  //   smaller's area: the strips of one arc (exporters cut an arc into
+  //   equal strips) chain, and a strip and the plane it meets do not, so a
+  //   finely meshed fillet no longer joins the planes at its two ends.
+  //   0: the pairwise chain alone (before 2026-12-24).
+  double coplanar_facet_deg = 0.5;
+  double coplanar_strip_ratio = 2.0;
   // grow_regions: faces in no region (dense, unclaimed) adjacent to a region
   //   join it when their vertices lie on its surface and their normal agrees
   //   within grow_angle_deg.

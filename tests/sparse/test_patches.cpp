@@ -64,7 +64,9 @@ TEST(Patches, ListsAgreeWithFacesAndAdjacency) {
     listed += faces.size();
     for (size_t i = 0; i < faces.size(); ++i) {
       EXPECT_EQ(P.patch_of_face[faces[i]], int32_t(q));
-      if (i) EXPECT_LT(faces[i - 1], faces[i]);
+      if (i) {
+        EXPECT_LT(faces[i - 1], faces[i]);
+      }
     }
     std::vector<uint32_t> expect;
     for (uint32_t fc : faces)
