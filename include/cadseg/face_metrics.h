@@ -26,11 +26,11 @@ struct FaceMetrics {
   }
   // Squared edge lengths: edge c runs from corner c to corner (c + 1) % 3.
   // Squared so that comparisons (shortest, longest) need no sqrt.
-  std::array<double, 3> edge2(size_t f) const {
+  double edge2(size_t f, int c) const {
     const Tri& t = triangles[f];
-    return {norm2(positions[t[1]] - positions[t[0]]), norm2(positions[t[2]] - positions[t[1]]),
-            norm2(positions[t[0]] - positions[t[2]])};
+    return norm2(positions[t[(c + 1) % 3]] - positions[t[c]]);
   }
+  std::array<double, 3> edge2(size_t f) const { return {edge2(f, 0), edge2(f, 1), edge2(f, 2)}; }
   size_t size() const { return normal.size(); }
 
   // Centroids and edges are computed from the mesh's arrays on each call

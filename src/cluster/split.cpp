@@ -106,7 +106,7 @@ void sideOfLeftOut(const FaceMetrics& fm, const Adjacency& adj, const SplitParam
       int cd = 0, cs = 0;
       adj.forEachNeighbour(f, [&](uint32_t g, uint32_t he_f, uint32_t) {
         if (!decided[g]) return;
-        const double len = std::sqrt(fm.edge2(f)[he_f % 3]);  // the shared edge
+        const double len = std::sqrt(fm.edge2(f, he_f % 3));  // the shared edge
         if (r.dense[g]) { wd += len; ++cd; } else { ws += len; ++cs; }
       });
       if (cd + cs == 0) { rest.push_back(f); continue; }

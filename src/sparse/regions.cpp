@@ -57,43 +57,44 @@ void SparseRun::addPlaneRegions(const std::vector<uint8_t>& is_plane_patch, std:
       pr.offset = offset[q];
       return pr;
     };
-    // Planes first: grown from the largest patches, each patch joined when
-    // on its seed's plane, normals within coplanar_facet_deg (noise).
-    std::vector<uint32_t> order;
-    for (uint32_t q = 0; q < P_.size(); ++q)
-      if (is_plane_patch[q]) order.push_back(q);
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return P_.area[x] > P_.area[y]; });
-    // coplanar_facet_deg 0: no seeded step, every patch chains pairwise.
+    // coplanar_facet_deg 0: no planes-first step, every patch chains pairwise.
     const bool seeded = prm_.coplanar_facet_deg > 0;
-    std::vector<uint8_t> alone(P_.size(), seeded ? 0 : 1), taken(P_.size(), 0);
-    std::vector<uint32_t> refused(P_.size(), UINT32_MAX);
-    std::vector<uint32_t> queue;
-    for (uint32_t s : order) {
-      if (!seeded) break;
-      if (taken[s]) continue;
-      taken[s] = 1;
-      const Primitive plane = planeOf(s);
-      // Every face's normal, not only the patch's mean: the first rows of a
-      // tangent blend average to within it, and typing's plane test
-      // (plane_normal_deg) looks at each face.
-      auto facesAlong = [&](uint32_t b) {
-        for (uint32_t f : P_.faces[b])
-          if (norm2(fm_.normal[f]) > 0 && dot(fm_.normal[f], plane.axis) < cos_facet) return false;
-        return true;
-      };
-      queue.assign(1, s);
-      for (size_t i = 0; i < queue.size(); ++i)
-        for (uint32_t b : P_.nbrs[queue[i]]) {
-          if (taken[b] || !is_plane_patch[b] || refused[b] == s) continue;
-          if (!facesAlong(b) || !(relativeDeviation(P_.faces[b], plane) <= 1.0)) {
-            refused[b] = s;  // by this seed: not tested again from its other patches
-            continue;
+    std::vector<uint8_t> alone(P_.size(), seeded ? 0 : 1);
+    if (seeded) {
+      // Planes first: grown from the largest patches, each patch joined when
+      // on its seed's plane, normals within coplanar_facet_deg (noise).
+      std::vector<uint32_t> order;
+      for (uint32_t q = 0; q < P_.size(); ++q)
+        if (is_plane_patch[q]) order.push_back(q);
+      std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return P_.area[x] > P_.area[y]; });
+      std::vector<uint8_t> taken(P_.size(), 0);
+      std::vector<uint32_t> refused(P_.size(), UINT32_MAX), queue;
+      for (uint32_t s : order) {
+        if (taken[s]) continue;
+        taken[s] = 1;
+        const Primitive plane = planeOf(s);
+        // Every face's normal, not only the patch's mean: the first rows of a
+        // tangent blend average to within it, and typing's plane test
+        // (plane_normal_deg) looks at each face.
+        auto facesAlong = [&](uint32_t b) {
+          for (uint32_t f : P_.faces[b])
+            if (norm2(fm_.normal[f]) > 0 && dot(fm_.normal[f], plane.axis) < cos_facet) return false;
+          return true;
+        };
+        queue.assign(1, s);
+        for (size_t i = 0; i < queue.size(); ++i)
+          for (uint32_t b : P_.nbrs[queue[i]]) {
+            if (taken[b] || !is_plane_patch[b] || refused[b] == s) continue;
+            if (!facesAlong(b) || !(relativeDeviation(P_.faces[b], plane) <= 1.0)) {
+              refused[b] = s;  // by this seed: not tested again from its other patches
+              continue;
+            }
+            taken[b] = 1;
+            dsu.unite(s, b);
+            queue.push_back(b);
           }
-          taken[b] = 1;
-          dsu.unite(s, b);
-          queue.push_back(b);
-        }
-      alone[s] = queue.size() == 1;
+        alone[s] = queue.size() == 1;
+      }
     }
     // Then patches left alone chain pairwise within coplanar_angle_deg (the
     // strips of a fine fillet, typed later), never into a plane of several

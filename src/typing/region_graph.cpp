@@ -50,7 +50,7 @@ std::vector<Boundary> RegionGraph::boundaries(const Adjacency& adj, const FaceMe
     const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
     if (k < 2) continue;
     const uint32_t h0 = adj.edge_he[b];
-    const double l = std::sqrt(fm.edge2(h0 / 3)[h0 % 3]);
+    const double l = std::sqrt(fm.edge2(h0 / 3, h0 % 3));
     for (uint32_t i = 0; i < k; ++i)
       for (uint32_t j = i + 1; j < k; ++j) {
         const uint32_t fa = adj.edge_he[b + i] / 3, fc = adj.edge_he[b + j] / 3;

@@ -67,7 +67,7 @@ bool keepPlane(const Context& cx, const std::vector<uint32_t>& piece, int32_t i,
     cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t hf, uint32_t) {
       if (piece_of[g] < 0 || piece_of[g] == i) return;
       nb = std::max(nb, cx.fm.area[g]);
-      const double l = std::sqrt(cx.fm.edge2(f)[hf % 3]);
+      const double l = std::sqrt(cx.fm.edge2(f, hf % 3));
       blen += l;
       if (dot(cx.fm.normal[f], cx.fm.normal[g]) < cs) sharp += l;
     });
