@@ -203,6 +203,7 @@ struct SparseResult {
   size_t hough_capped = 0;         // of which accepted at the sample cap
   size_t hough_samples = 0;        // samples drawn in all
   size_t recovered = 0;            // curved regions found by recover_curved (blends included)
+  size_t recover_fitted = 0;       // patches in the groups recover_curved fitted, summed (its work)
   double facet_step_deg = 0;       // the mesh's facet step above α_angle (0: none found)
   double alpha_angle_used_deg = 0; // α_angle after facet_step_factor
 };

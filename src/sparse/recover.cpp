@@ -11,9 +11,19 @@
 
 namespace cadseg::sparse_detail {
 
+namespace {
+
+// The width along unit axis a of a box with the given extent.
+double widthAlong(const Vec3& extent, const Vec3& a) {
+  return extent.x * std::abs(a.x) + extent.y * std::abs(a.y) + extent.z * std::abs(a.z);
+}
+
+}  // namespace
+
 // A group from patches with their least-squares Gauss plane, checked like
 // a §4.3 group; out holds it when the check keeps it (not registered).
 bool SparseRun::testGroup(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
+  res_.recover_fitted += members.size();
   std::vector<Vec3> nrm;
   for (uint32_t q : members) nrm.push_back(P_.normal[q]);
   GaussPlane fake;
@@ -66,6 +76,7 @@ double SparseRun::axialSpanInRadii(const CurvedGroup& g) const {
 // vertices (the patches off it dropped, as checkGroup does), then grown
 // over the patches on it (refitted while it grows).
 bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_planes, CurvedGroup& out) {
+  res_.recover_fitted += members.size();
   std::vector<uint32_t> cur;
   for (SurfaceType type : {SurfaceType::Sphere, SurfaceType::Torus}) {
     auto fit = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& n) {
@@ -120,7 +131,10 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
 // patches first. After a failed seed set, its dense-seeded patches (the
 // bulk of a blend's chain) seed no more; failed attempts per chain are
 // capped at max(recover_max_failed, chain size / recover_failed_share).
-// Both bound the fits.
+// Both bound the fits. A seed that takes all of its part of the chain, when
+// that part already failed whole, is not fitted again (the part has only
+// lost patches since, and no group was found): without it each failed
+// seed of a finely meshed freeform chain refitted the whole chain.
 //
 // A seed that fits is accepted only once it spans recover_seed_radii of
 // its radius, or all of the chain it can reach: any smooth surface lies
@@ -176,17 +190,39 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
     bool kept = testGroup(sorted, num_planes, g);
     const double k = prm_.recover_seed_radii;
     if (kept && k > 0 && head < set.size() && axialSpanInRadii(g) < k) {
-      const Primitive fit = g.fit;
-      along = &fit;
-      for (uint32_t q : set) extend(q);
       const double need = k * localRadius(g);
-      take([&] { return hi - lo >= need; });
-      sorted.assign(set.begin(), set.end());
-      std::sort(sorted.begin(), sorted.end());
-      // The longer seed must fit, and still span the radii (unless it is
-      // all the chain could give).
-      kept = testGroup(sorted, num_planes, g) && (head >= set.size() || axialSpanInRadii(g) >= k);
-      if (!kept && prm_.recover_blends) kept = tryBlend(sorted, num_planes, g);
+      // The seed's part of the chain failed whole, and no group has been
+      // found since: the part has only lost patches, so a seed it cannot
+      // hold need along the seed's axis (its box is narrower there) would
+      // take it all again; and a part taken whole is not fitted again.
+      const uint32_t epoch = uint32_t(groups_.size()) + 1;
+      const WholeFailure* failed_whole =
+          whole_failed_[seed] ? &whole_failures_[whole_failed_[seed] - 1] : nullptr;
+      if (failed_whole && failed_whole->epoch != epoch) failed_whole = nullptr;
+      if (failed_whole && need > widthAlong(failed_whole->extent, g.fit.axis) * (1 + 1e-9)) {
+        kept = false;
+      } else {
+        const Primitive fit = g.fit;
+        along = &fit;
+        for (uint32_t q : set) extend(q);
+        take([&] { return hi - lo >= need; });
+        const bool whole = head >= set.size();
+        if (whole && failed_whole) {
+          kept = false;
+        } else {
+          sorted.assign(set.begin(), set.end());
+          std::sort(sorted.begin(), sorted.end());
+          // The longer seed must fit, and still span the radii (unless it
+          // is all the chain could give).
+          kept = testGroup(sorted, num_planes, g) && (whole || axialSpanInRadii(g) >= k);
+          if (!kept && prm_.recover_blends) kept = tryBlend(sorted, num_planes, g);
+          if (!kept && whole) {
+            const Bounds b = bounds(mesh_, facesOf(sorted));
+            whole_failures_.push_back({epoch, b.extent()});
+            for (uint32_t q : set) whole_failed_[q] = uint32_t(whole_failures_.size());
+          }
+        }
+      }
     }
     if (kept) {
       registerGroup(std::move(g));
@@ -214,6 +250,8 @@ void SparseRun::recoverCurved(uint32_t num_planes) {
   check_axis_ = false;
   rem_.assign(P_.size(), 0);
   seen_.assign(P_.size(), 0);
+  whole_failed_.assign(P_.size(), 0);
+  whole_failures_.clear();
   std::vector<std::vector<uint32_t>> comp(P_.size());
   for (uint32_t q = 0; q < P_.size(); ++q)
     if (!curved_[q]) comp[dsu.find(q)].push_back(q);

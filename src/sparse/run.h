@@ -86,6 +86,15 @@ class SparseRun {
   std::vector<CurvedGroup> groups_;
   std::vector<uint32_t> rem_, seen_;  // recoverChain's stamps, per patch
   uint32_t rem_stamp_ = 0, seed_stamp_ = 0;
+  // recoverChain's parts of a chain that failed taken whole: per patch, its
+  // failure (index + 1, 0 none); each with the number of groups found
+  // then (+ 1) and the part's box extent.
+  struct WholeFailure {
+    uint32_t epoch;
+    Vec3 extent;
+  };
+  std::vector<uint32_t> whole_failed_;
+  std::vector<WholeFailure> whole_failures_;
   SparseResult res_;
 };
 

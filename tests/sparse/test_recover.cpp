@@ -86,3 +86,25 @@ TEST(SparseRecover, FineCylinderFilletStillRecovered) {
   EXPECT_EQ(r.regions[size_t(r.region_of_face[0])].type, SurfaceType::Cylinder);
 }
 
+
+// A finely meshed freeform sheet, every face sparse (as typing re-segments
+// a freeform region): each seed fits a cylinder while short, and the seeds
+// whose radius is larger than the sheet take all of it. Before the sheet
+// was refitted whole for each such seed: 103 patches fitted per face on
+// this sheet (0.85 s), 10 now, with the same regions (3262, 9 recovered).
+TEST(SparseRecover, AChainThatFailedWholeIsNotRefitted) {
+  Builder B;
+  const int n = 50;
+  auto at = [&](int i, int j) {
+    const double jitter = (i > 0 && i < n && j > 0 && j < n) ? 0.3 * std::sin(12.9898 * i + 78.233 * j) : 0.0;
+    const double x = (i + jitter) / n, y = (j + 0.7 * jitter) / n;
+    return Vec3{x, y, 0.08 * std::sin(3 * x) * std::cos(2.5 * y)};
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) B.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  const Mesh m = normalized(B.mesh);
+  const Adjacency adj = buildAdjacency(m);
+  const SparseResult r = segmentSparse(m, adj, std::vector<uint8_t>(m.numFaces(), 0), SparseParams{});
+  EXPECT_LT(r.recover_fitted, 20 * m.numFaces());
+  EXPECT_GT(r.recovered, 0u);
+}
