@@ -24,7 +24,8 @@ double torusDistance(const TorusParams& t, const Eigen::Vector3d& p) {
   const Eigen::Vector3d q = p - t.c;
   const double z = q.dot(t.d);
   const double rho = (q - z * t.d).norm();
-  return std::hypot(rho - t.R, z) - t.r;
+  const double m = rho - t.R;
+  return std::sqrt(m * m + z * z) - t.r;
 }
 
 // The shared perpendicular pair, negated: the orientation this fit was
@@ -47,7 +48,7 @@ TorusParams perturbTorus(const TorusParams& t, const Eigen::Matrix<double, 7, 1>
 }
 
 // With q = p - c, z = q.d, w = q - z d, rho = |w|, a = w / rho, m = rho - R,
-// s = hypot(m, z): de/dc = -(m a + z d) / s; tilting d by t (across d)
+// s = sqrt(m² + z²): de/dc = -(m a + z d) / s; tilting d by t (across d)
 // moves z by q.t and rho by -z (a.t), so de/dtilt = z ((q.t) - m (a.t)) / s;
 // de/dR = -m / s; de/dr = -1.
 bool torusResidualGradient(const TorusParams& t, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
@@ -57,7 +58,7 @@ bool torusResidualGradient(const TorusParams& t, const Eigen::Vector3d& u, const
   const Eigen::Vector3d w = q - z * t.d;
   const double rho = w.norm();
   const double m = rho - t.R;
-  const double s = std::hypot(m, z);
+  const double s = std::sqrt(m * m + z * z);
   e = s - t.r;
   if (!(rho > 0) || !(s > 0)) return false;
   const Eigen::Vector3d a = w / rho;

@@ -10,7 +10,9 @@ struct TorusParams {
   double R, r;           // major radius (negative: a spindle torus's inner sheet), minor radius
 };
 
-// Signed distance of p from the torus: hypot(rho - R, z) - r.
+// Signed distance of p from the torus: sqrt((rho - R)² + z²) - r (sqrt, not
+// hypot: the fit evaluates it per point and iteration, and hypot was a
+// third of a torus fit; squares of mesh coordinates cannot overflow).
 double torusDistance(const TorusParams& t, const Eigen::Vector3d& p);
 
 // The frame (u, v) across the unit axis d in which the axis tilts.
