@@ -93,6 +93,7 @@ struct MeanShiftResult {
   size_t num_clusters = 0;
   size_t seeds = 0;           // trajectories run
   int iterations = 0;         // largest number of iterations of a trajectory
+  size_t windows = 0;         // window sums evaluated (trajectories that meet are followed once)
 };
 MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>& c, double h_g, double h_c,
                           const MeanShiftParams& params = {});

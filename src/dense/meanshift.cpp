@@ -109,30 +109,56 @@ MeanShiftResult meanShift(const std::vector<Vec3>& P, const std::vector<double>&
   std::vector<std::array<double, 4>> modes(seeds.size());
   std::vector<int> iters(seeds.size(), 0);
   const double tg = params.tolerance * h_g, tc = params.tolerance * h_c;
-  auto work = [&](const tbb::blocked_range<size_t>& range) {
-    if (params.monitor) params.monitor->poll();  // may throw Cancelled
-    for (size_t s = range.begin(); s < range.end(); ++s) {
-      Vec3 y{seeds[s][0], seeds[s][1], seeds[s][2]};
-      double yc = seeds[s][3];
-      int it = 0;
-      while (it < params.max_iterations) {
-        const auto w = tree.window(y, yc, h_g, h_c);
-        ++it;
-        if (!(w.count > 0)) break;  // empty window: stay (cannot happen for a point seed)
-        const Vec3 ny = w.p / w.count;
-        const double nc = w.c / w.count;
-        const bool done = norm(ny - y) <= tg && std::abs(nc - yc) <= tc;
-        y = ny;
-        yc = nc;
-        if (done) break;
-      }
-      modes[s] = {y.x, y.y, y.z, yc};
-      iters[s] = it;
-    }
-  };
+  // The trajectories run in lockstep, one iteration per round; where two
+  // reach the same state (bit for bit: the flat kernel's windows often hold
+  // the same points) in the same round, their futures are the same, so
+  // only the first (by seed index) goes on and the other takes its mode.
+  // The modes are those of every trajectory run on its own.
+  std::vector<std::array<double, 4>> state = seeds;
+  std::vector<uint32_t> alias(seeds.size());  // seed -> the seed whose trajectory it took over (itself: own)
+  std::vector<uint32_t> active(seeds.size());
+  for (size_t s = 0; s < seeds.size(); ++s) alias[s] = active[s] = static_cast<uint32_t>(s);
+  std::vector<uint8_t> finished(seeds.size(), 0);
   const int threads = params.threads > 0 ? params.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, seeds.size(), 64), work); });
+  auto byState = [&](uint32_t a, uint32_t b) { return state[a] < state[b] || (state[a] == state[b] && a < b); };
+  for (int it = 1; it <= params.max_iterations && !active.empty(); ++it) {
+    auto step = [&](const tbb::blocked_range<size_t>& range) {
+      if (params.monitor) params.monitor->poll();  // may throw Cancelled
+      for (size_t i = range.begin(); i < range.end(); ++i) {
+        const uint32_t s = active[i];
+        const Vec3 y{state[s][0], state[s][1], state[s][2]};
+        const double yc = state[s][3];
+        const auto w = tree.window(y, yc, h_g, h_c);
+        iters[s] = it;
+        if (!(w.count > 0)) { finished[s] = 1; continue; }  // empty window: stay (cannot happen for a point seed)
+        const Vec3 ny = w.p / w.count;
+        const double nc = w.c / w.count;
+        finished[s] = norm(ny - y) <= tg && std::abs(nc - yc) <= tc;
+        state[s] = {ny.x, ny.y, ny.z, nc};
+      }
+    };
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, active.size(), 64), step); });
+    res.windows += active.size();
+    std::erase_if(active, [&](uint32_t s) { return finished[s] != 0; });
+    std::sort(active.begin(), active.end(), byState);
+    size_t kept = 0;
+    for (size_t i = 0; i < active.size(); ++i) {
+      if (kept > 0 && state[active[i]] == state[active[kept - 1]]) {
+        alias[active[i]] = active[kept - 1];
+        continue;
+      }
+      active[kept++] = active[i];
+    }
+    active.resize(kept);
+    std::sort(active.begin(), active.end());
+  }
+  for (size_t s = 0; s < seeds.size(); ++s) {
+    uint32_t r = static_cast<uint32_t>(s);
+    while (alias[r] != r) r = alias[r];
+    modes[s] = state[r];
+    iters[s] = iters[r];
+  }
   res.iterations = *std::max_element(iters.begin(), iters.end());
 
   // Group coinciding modes: scaled so both tolerances become mode_merge.

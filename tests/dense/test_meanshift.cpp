@@ -145,6 +145,41 @@ TEST(DenseMeanShift, ThreadCountInvariantWithAndWithoutCap) {
   }
 }
 
+// Trajectories that reach the same state in the same iteration are followed
+// once (src/dense/meanshift.cpp): the clusters are those of every
+// trajectory run on its own (the naive kernel's, as above), for fewer
+// window sums than the trajectories' iterations added up.
+TEST(DenseMeanShift, MeetingTrajectoriesAreFollowedOnce) {
+  std::vector<Vec3> P;
+  std::vector<double> c;
+  addPatch(P, c, 0.0, 1.0, 20, 1.0);
+  addPatch(P, c, 1.0, 1.0, 20, 2.0);
+  addPatch(P, c, 3.0, 1.0, 20, 1.0);
+  const MeanShiftParams mp;
+  const auto r = meanShift(P, c, 0.6, 0.5, mp);
+  size_t own = 0;  // the iterations of the trajectories run one by one
+  for (size_t s = 0; s < P.size(); ++s) {
+    Vec3 y = P[s];
+    double yc = c[s];
+    for (int it = 0; it < mp.max_iterations; ++it) {
+      Vec3 sp{};
+      double sc = 0, n = 0;
+      for (size_t i = 0; i < P.size(); ++i)
+        if (norm(P[i] - y) <= 0.6 && std::abs(c[i] - yc) <= 0.5) { sp += P[i]; sc += c[i]; n += 1; }
+      ++own;
+      const Vec3 ny = sp / n;
+      const double nc = sc / n;
+      const bool done = norm(ny - y) <= mp.tolerance * 0.6 && std::abs(nc - yc) <= mp.tolerance * 0.5;
+      y = ny;
+      yc = nc;
+      if (done) break;
+    }
+  }
+  ASSERT_EQ(r.num_clusters, 3u);
+  for (size_t i = 0; i < P.size(); ++i) EXPECT_EQ(r.cluster[i], int32_t(i / 400));
+  EXPECT_LT(r.windows, 3 * own / 4);  // measured 5184 of 8400
+}
+
 TEST(DenseMeanShift, RejectsBadInput) {
   EXPECT_THROW(meanShift({{0, 0, 0}}, {}, 1, 1), Error);
   EXPECT_THROW(meanShift({{0, 0, 0}}, {0.0}, 0, 1), Error);
