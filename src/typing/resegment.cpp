@@ -4,7 +4,6 @@
 // src/pipeline.cpp hands in) and the split kept when a piece fits.
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -14,19 +13,28 @@
 namespace cadseg::typing {
 
 Pieces resegmentPieces(const Mesh& m, const std::vector<uint32_t>& faces, const Resegment& resegment) {
+  // The region's vertices, numbered in order of first use (sorted ids and
+  // a rank lookup: no hash map per corner).
+  std::vector<uint32_t> verts;
+  verts.reserve(3 * faces.size());
+  for (uint32_t f : faces)
+    for (uint32_t v : m.triangles[f]) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  std::vector<uint32_t> sub_id(verts.size(), UINT32_MAX);
   Mesh sub;
-  std::unordered_map<uint32_t, uint32_t> vmap;
+  sub.positions.reserve(verts.size());
   sub.triangles.reserve(faces.size());
   for (uint32_t f : faces) {
     Tri t;
     for (int c = 0; c < 3; ++c) {
       const uint32_t v = m.triangles[f][c];
-      auto it = vmap.find(v);
-      if (it == vmap.end()) {
-        it = vmap.emplace(v, uint32_t(sub.positions.size())).first;
+      const size_t rank = size_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+      if (sub_id[rank] == UINT32_MAX) {
+        sub_id[rank] = uint32_t(sub.positions.size());
         sub.positions.push_back(m.positions[v]);
       }
-      t[c] = it->second;
+      t[c] = sub_id[rank];
     }
     sub.triangles.push_back(t);
   }
@@ -54,18 +62,27 @@ Pieces resegmentPieces(const Mesh& m, const std::vector<uint32_t>& faces, const 
 
 namespace {
 
+// Position of face f in the ascending list faces, or -1.
+int32_t localOf(const std::vector<uint32_t>& faces, uint32_t f) {
+  const auto it = std::lower_bound(faces.begin(), faces.end(), f);
+  return it != faces.end() && *it == f ? int32_t(it - faces.begin()) : -1;
+}
+
 // A blend's grid quads are planar too: a plane piece is a true plane only
 // when it is plane_area_ratio times larger than every face next to it in
 // the region (paper §4.3's α_area rule), or when most of its boundary
 // inside the region is a sharp edge (the box's faces), which a blend's
-// quads never have. piece_of: per face, its piece in the region or -1.
+// quads never have. piece_of: per face of the region (faces, ascending),
+// its piece or -1.
 bool keepPlane(const Context& cx, const std::vector<uint32_t>& piece, int32_t i, double area,
-               const std::vector<int32_t>& piece_of) {
+               const std::vector<uint32_t>& faces, const std::vector<int32_t>& piece_of) {
   double nb = 0, blen = 0, sharp = 0;
   const double cs = std::cos(cx.p.plane_sharp_deg * M_PI / 180.0);
   for (uint32_t f : piece)
     cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t hf, uint32_t) {
-      if (piece_of[g] < 0 || piece_of[g] == i) return;
+      const int32_t lg = localOf(faces, g);
+      const int32_t pg = lg < 0 ? -1 : piece_of[size_t(lg)];
+      if (pg < 0 || pg == i) return;
       nb = std::max(nb, cx.fm.area[g]);
       const double l = std::sqrt(cx.fm.edge2(f, hf % 3));
       blen += l;
@@ -81,39 +98,61 @@ struct Split {
 };
 
 // Region `faces`'s split: the fitting pieces kept, the others pooled into
-// connected parts and retyped. apply false: the region stays whole.
+// connected parts and retyped. apply false: the region stays whole. Per
+// face arrays are over the region's faces (its ascending list), not the
+// mesh: the work follows the region.
 Split splitOne(const Context& cx, const std::vector<uint32_t>& faces) {
   Split out;
   Pieces pieces = resegmentPieces(cx.m, faces, cx.resegment);
   if (pieces.size() <= 1) return out;
   std::vector<Region> tp;
   for (const auto& pc : pieces) tp.push_back(cx.type(pc));
-  const size_t nf = cx.m.numFaces();
-  std::vector<int32_t> piece_of(nf, -1);
+  std::vector<int32_t> piece_of(faces.size(), -1);  // per face of the region
   for (size_t i = 0; i < pieces.size(); ++i)
-    for (uint32_t f : pieces[i]) piece_of[f] = int32_t(i);
+    for (uint32_t f : pieces[i]) piece_of[size_t(localOf(faces, f))] = int32_t(i);
   std::vector<uint8_t> keep(pieces.size(), 0);
   bool any = false;
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (tp[i].type == SurfaceType::Freeform) continue;
-    if (tp[i].type == SurfaceType::Plane && !keepPlane(cx, pieces[i], int32_t(i), tp[i].area, piece_of)) continue;
+    if (tp[i].type == SurfaceType::Plane && !keepPlane(cx, pieces[i], int32_t(i), tp[i].area, faces, piece_of))
+      continue;
     keep[i] = 1;
     any = true;
   }
   if (!any) return out;
-  std::vector<int32_t> key(nf, -1), comp;
+  std::vector<uint8_t> pooled(faces.size(), 0);
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (keep[i]) {
       out.pieces.push_back(std::move(pieces[i]));
       out.tp.push_back(std::move(tp[i]));
     } else {
-      for (uint32_t f : pieces[i]) key[f] = 0;
+      for (uint32_t f : pieces[i]) pooled[size_t(localOf(faces, f))] = 1;
     }
   }
-  const uint32_t nc = labelComponents(cx.m, cx.adj, key, comp);
-  Pieces pool(nc);
-  for (uint32_t f : faces)
-    if (comp[f] >= 0) pool[comp[f]].push_back(f);
+  // The pooled faces' connected parts, numbered by first face (as
+  // labelComponents would number them over the whole mesh).
+  std::vector<int32_t> comp(faces.size(), -1);
+  Pieces pool;
+  std::vector<uint32_t> stack;
+  for (size_t s = 0; s < faces.size(); ++s) {
+    if (!pooled[s] || comp[s] >= 0) continue;
+    const int32_t id = int32_t(pool.size());
+    pool.emplace_back();
+    comp[s] = id;
+    stack.push_back(uint32_t(s));
+    while (!stack.empty()) {
+      const uint32_t a = stack.back();
+      stack.pop_back();
+      cx.adj.forEachNeighbour(faces[a], [&](uint32_t g, uint32_t, uint32_t) {
+        const int32_t lg = localOf(faces, g);
+        if (lg < 0 || !pooled[size_t(lg)] || comp[size_t(lg)] >= 0) return;
+        comp[size_t(lg)] = id;
+        stack.push_back(uint32_t(lg));
+      });
+    }
+  }
+  for (size_t s = 0; s < faces.size(); ++s)
+    if (comp[s] >= 0) pool[size_t(comp[s])].push_back(faces[s]);
   for (auto& pc : pool) {
     out.tp.push_back(cx.type(pc));
     out.pieces.push_back(std::move(pc));
