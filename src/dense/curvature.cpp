@@ -238,24 +238,49 @@ std::vector<uint32_t> facesWithinReach(const Mesh& scaled, const FaceMetrics& fm
   return out;
 }
 
-// Exact H of face f (sphere radius r); `local` is scratch for the BVH query.
+// Scratch of one thread's exact H queries: the ball lists, and the shrink
+// count of the thread's last face (neighbouring faces mostly shrink alike).
+struct BallScratch {
+  std::vector<uint32_t> local, spare;
+  int guess = 0;
+};
+
+// Exact H of face f (sphere radius r).
 double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBvh& bvh, uint32_t f, double r,
-              const CurvatureParams& params, std::vector<uint32_t>& local) {
+              const CurvatureParams& params, BallScratch& sc) {
   const Vec3 P = fm.centroid(f);
   const Vec3& nf = fm.normal[f];
   // Query once with room for the lifted point (|δ| <= max_lift · r). Where
   // more than max_ball_faces triangles meet it (fine triangles beside the
   // long slivers that set l_r), r shrinks by √2 until they fit, at most
   // kMaxShrinks times: each face's work stays bounded whatever the density.
+  // The radius is the largest of r, r/√2, ... that fits (the ball's face
+  // count only falls as it shrinks), searched from the thread's last face's
+  // (down while the next fits, else up): the same radius as trying them
+  // all from r, with two or three queries where a face shrinks six times.
   constexpr int kMaxShrinks = 8;
   const size_t limit = params.max_ball_faces > 0 ? params.max_ball_faces : SIZE_MAX;
-  bool shrunk = false;
-  for (int k = 0;; ++k) {
-    local.clear();
-    if (bvh.queryBall(P, r * (1 + params.max_lift), local, k < kMaxShrinks ? limit : SIZE_MAX)) break;
-    r *= std::sqrt(0.5);
-    shrunk = true;
+  double rk[kMaxShrinks + 1];
+  rk[0] = r;
+  for (int k = 1; k <= kMaxShrinks; ++k) rk[k] = rk[k - 1] * std::sqrt(0.5);
+  auto fits = [&](int k, std::vector<uint32_t>& out) {
+    out.clear();
+    return bvh.queryBall(P, rk[k] * (1 + params.max_lift), out, k < kMaxShrinks ? limit : SIZE_MAX);
+  };
+  int k = std::clamp(sc.guess, 0, kMaxShrinks);
+  if (fits(k, sc.local)) {
+    while (k > 0 && fits(k - 1, sc.spare)) {
+      --k;
+      sc.local.swap(sc.spare);
+    }
+  } else {
+    while (!fits(++k, sc.local)) {
+    }
   }
+  sc.guess = k;
+  r = rk[k];
+  const bool shrunk = k > 0;
+  std::vector<uint32_t>& local = sc.local;
   std::sort(local.begin(), local.end());  // sums in face order: H does not depend on the tree
   // P lies in its own face's plane (flux 0).
   double omega = clippedOmega(scaled, fm.normal, local, P, r, f);
@@ -321,13 +346,13 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   auto work = [&](const tbb::blocked_range<size_t>& range) {
     if (params.monitor) params.monitor->add("curvature", range.size(), faces.size());  // may throw Cancelled
     std::vector<uint32_t> local;
-    local.reserve(256);
+    BallScratch sc;
     for (size_t i = range.begin(); i < range.end(); ++i) {
       const uint32_t f = faces[i];
       const double r = params.beta_r * ls.of(group[f]);
       if (!(r > 0)) continue;
       if (!paper) {
-        H[i] = exactH(scaled, fm, bvh, f, r, params, local);
+        H[i] = exactH(scaled, fm, bvh, f, r, params, sc);
         continue;
       }
       // Nearest-triangle inside test needs the triangles within reach of

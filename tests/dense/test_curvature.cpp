@@ -178,6 +178,37 @@ TEST(DenseCurvature, ThreadCountInvariant) {
 // A few listed faces: the BVH holds only the faces within their reach, yet
 // each face's H is bit-identical to the one computed with every face listed
 // (same length scale: the few form their own group).
+// The shrunk radius is searched from the previous face's (src/dense/
+// curvature.cpp): in any face order, each face gets the value it gets
+// alone (a search from the full radius), bit for bit, on a part whose faces
+// shrink by different counts: a ring of slivers (shrunk) beside a sphere
+// of its own group (not shrunk), in both orders.
+TEST(DenseCurvature, ShrinkSearchFromThePreviousFaceChangesNoValue) {
+  Mesh m = closedCylinder(1.0, 4.0, 400, 1);
+  const uint32_t n_cyl = uint32_t(m.numFaces());
+  const Mesh ball = icosphere(1.0, 6);
+  const uint32_t base = uint32_t(m.positions.size());
+  for (const Vec3& p : ball.positions) m.positions.push_back(p + Vec3{5, 0, 0});
+  for (const Tri& t : ball.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  std::vector<int32_t> group(m.numFaces(), 0);
+  for (uint32_t f = n_cyl; f < m.numFaces(); ++f) group[f] = 1;
+  CurvatureParams cp;
+  cp.max_ball_faces = 64;
+  cp.threads = 1;
+  std::vector<uint32_t> up, down;
+  for (uint32_t f = 0; f < m.numFaces(); ++f) up.push_back(f);
+  down.assign(up.rbegin(), up.rend());
+  const auto a = meanCurvature(m, Adjacency{}, up, group, cp);
+  const auto b = meanCurvature(m, Adjacency{}, down, group, cp);
+  for (uint32_t f = 0; f < m.numFaces(); ++f) {
+    const auto alone = meanCurvature(m, Adjacency{}, {f}, group, cp);
+    ASSERT_EQ(0, std::memcmp(&alone[0], &a[f], sizeof(double))) << "face " << f;
+    ASSERT_EQ(0, std::memcmp(&alone[0], &b[m.numFaces() - 1 - f], sizeof(double))) << "face " << f;
+  }
+  // The sphere is not shrunk: H = 1 there (the slivers' shrunk value is 1/2).
+  EXPECT_NEAR(a[n_cyl], 1.0, 0.15);
+}
+
 TEST(DenseCurvature, FewFacesSameValuesAsAllFaces) {
   const Mesh m = torus(3.0, 1.0, 120, 40);
   std::vector<int32_t> group(m.numFaces(), 0);
