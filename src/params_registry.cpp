@@ -200,6 +200,8 @@ void sparseParams(List& l) {
   l.count(F(sparse, recover_max_failed), {}, 0, kCount, "seed sets",
           "cadseg §4: failed seed sets before a chain is given up (at least)");
   l.count(F(sparse, recover_failed_share), {}, 1, kCount, {}, "cadseg §4: ... or chain patches divided by this");
+  l.real(F(sparse, recover_whole_retry_share), {}, {}, 0, 1, {},
+         "cadseg §4: a chain part that failed whole is refitted whole once failed seeds took this share of it (0 = each time)");
   l.count(F(sparse, check_rounds), {}, 1, 1000, "fits", "cadseg §4: fits per curved-group check");
   l.pos(F(sparse, keep_share), {}, {}, 1, {}, "cadseg §4: share of a group's patches that must lie on its fit");
   l.pos(F(sparse, type_tol_scale), {}, {}, 1e6, {},

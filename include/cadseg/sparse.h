@@ -112,13 +112,20 @@ struct SparseParams {
   // max(recover_max_failed, chain patches / recover_failed_share) (>= 1).
   uint32_t recover_max_failed = 32;
   uint32_t recover_failed_share = 4;
+  // A part of a chain that failed taken whole is not fitted whole again
+  // until a group is found in the chain, or until failed seeds have taken
+  // this share of its patches out ([0, 1]; 0 = fitted again each time).
+  // Bounds the refits of a finely meshed freeform
+  // chain, every seed of which takes it whole, to a logarithmic count.
+  double recover_whole_retry_share = 0.05;
   // A group's check (type_by_fit / verify_curved) fits at most check_rounds
   // times (>= 1), dropping the patches off the surface each time; the group
   // is no surface when fewer than keep_share (fraction, (0, 1]) of its
   // patches lie on the fit. The cylinder/cone/plane choice uses the
   // tolerance max(fit_abs_tol, type_tol_scale * fit_rel_tol * box
-  // diagonal). The cylinder and cone fits run on at most fit_max_points
-  // points (a stride subsample; RMS on all; >= 6).
+  // diagonal). The cylinder and cone fits, and recover_blends' sphere and
+  // torus checks, run on at most fit_max_points points (a stride
+  // subsample; RMS on all; >= 6).
   uint32_t check_rounds = 4;
   double keep_share = 0.5;
   double type_tol_scale = 0.1;

@@ -93,7 +93,21 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
       regionPoints(facesOf(cur), pts, nrm);
       if (pts.size() < prm_.min_fit_vertices) break;
       const double tol = typeTolerance(pts);  // the fit's RMS, as typeCurved's
-      f = fit(pts, nrm);
+      // As the cylinder and cone fits: on at most fit_max_points points (a
+      // stride subsample), the RMS on all.
+      if (pts.size() > prm_.fit_max_points) {
+        std::vector<Vec3> sp, sn;
+        const size_t cap = prm_.fit_max_points;
+        for (size_t k = 0; k < cap; ++k) {
+          const size_t i = k * pts.size() / cap;
+          sp.push_back(pts[i]);
+          sn.push_back(nrm[i]);
+        }
+        f = fit(sp, sn);
+        if (f) f = evaluateFit(f->prim, pts);
+      } else {
+        f = fit(pts, nrm);
+      }
       if (!f) break;
       std::vector<uint32_t> keep;
       for (uint32_t q : cur)
@@ -133,8 +147,9 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
 // capped at max(recover_max_failed, chain size / recover_failed_share).
 // Both bound the fits. A seed that takes all of its part of the chain, when
 // that part already failed whole, is not fitted again (the part has only
-// lost patches since, and no group was found): without it each failed
-// seed of a finely meshed freeform chain refitted the whole chain.
+// lost patches since, and no group was found) until failed seeds have taken
+// recover_whole_retry_share of it out: without it each failed seed of a
+// finely meshed freeform chain refitted the whole chain.
 //
 // A seed that fits is accepted only once it spans recover_seed_radii of
 // its radius, or all of the chain it can reach: any smooth surface lies
@@ -191,14 +206,17 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
     const double k = prm_.recover_seed_radii;
     if (kept && k > 0 && head < set.size() && axialSpanInRadii(g) < k) {
       const double need = k * localRadius(g);
-      // The seed's part of the chain failed whole, and no group has been
-      // found since: the part has only lost patches, so a seed it cannot
-      // hold need along the seed's axis (its box is narrower there) would
-      // take it all again; and a part taken whole is not fitted again.
+      // The seed's part of the chain failed whole, no group has been found
+      // since, and failed seeds took out less than recover_whole_retry_share
+      // of it: the part has only lost patches, so a seed it cannot hold
+      // need along the seed's axis (its box is narrower there) would take
+      // it all again; and a part taken whole is not fitted again.
       const uint32_t epoch = uint32_t(groups_.size()) + 1;
       const WholeFailure* failed_whole =
           whole_failed_[seed] ? &whole_failures_[whole_failed_[seed] - 1] : nullptr;
       if (failed_whole && failed_whole->epoch != epoch) failed_whole = nullptr;
+      if (failed_whole && double(failed_whole->removed) >= prm_.recover_whole_retry_share * failed_whole->size)
+        failed_whole = nullptr;
       if (failed_whole && need > widthAlong(failed_whole->extent, g.fit.axis) * (1 + 1e-9)) {
         kept = false;
       } else {
@@ -218,7 +236,7 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
           if (!kept && prm_.recover_blends) kept = tryBlend(sorted, num_planes, g);
           if (!kept && whole) {
             const Bounds b = bounds(mesh_, facesOf(sorted));
-            whole_failures_.push_back({epoch, b.extent()});
+            whole_failures_.push_back({epoch, b.extent(), uint32_t(set.size()), 0});
             for (uint32_t q : set) whole_failed_[q] = uint32_t(whole_failures_.size());
           }
         }
@@ -228,7 +246,10 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
       registerGroup(std::move(g));
     } else {
       for (uint32_t q : set)
-        if (q >= P_.num_sparse || q == seed) rem[q] = 0;
+        if (q >= P_.num_sparse || q == seed) {
+          if (rem[q] && whole_failed_[q]) ++whole_failures_[whole_failed_[q] - 1].removed;
+          rem[q] = 0;
+        }
       if (++failed > max_failed) break;
     }
   }

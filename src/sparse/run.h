@@ -88,10 +88,12 @@ class SparseRun {
   uint32_t rem_stamp_ = 0, seed_stamp_ = 0;
   // recoverChain's parts of a chain that failed taken whole: per patch, its
   // failure (index + 1, 0 none); each with the number of groups found
-  // then (+ 1) and the part's box extent.
+  // then (+ 1), the part's box extent, its patch count and how many of them
+  // failed seeds have taken out since.
   struct WholeFailure {
     uint32_t epoch;
     Vec3 extent;
+    uint32_t size, removed;
   };
   std::vector<uint32_t> whole_failed_;
   std::vector<WholeFailure> whole_failures_;

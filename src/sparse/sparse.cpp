@@ -56,10 +56,11 @@ void checkInputs(const Mesh& mesh, const Adjacency& adj, const std::vector<uint8
     throw Error("segmentSparse: a parameter is out of range (alpha_p in (-1,1); tolerances > 0; alpha_area >= 1)");
   if (prm.check_rounds < 1 || !(prm.keep_share > 0 && prm.keep_share <= 1) || !(prm.type_tol_scale > 0) ||
       prm.fit_max_points < 6 || prm.blend_refit_points < 6 || !(prm.facet_step_factor >= 0) ||
-      !(prm.alpha_angle_max_deg > 0))
+      !(prm.alpha_angle_max_deg > 0) ||
+      !(prm.recover_whole_retry_share >= 0 && prm.recover_whole_retry_share <= 1))
     throw Error("segmentSparse: check_rounds >= 1, keep_share in (0, 1], type_tol_scale > 0, fit_max_points "
-                "and blend_refit_points >= 6, facet_step_factor >= 0 and alpha_angle_max_deg > 0 (defaults 4, 0.5, "
-                "0.1, 400, 1600, 1.25, 40)");
+                "and blend_refit_points >= 6, facet_step_factor >= 0, alpha_angle_max_deg > 0 and "
+                "recover_whole_retry_share in [0, 1] (defaults 4, 0.5, 0.1, 400, 1600, 1.25, 40, 0.05)");
 }
 
 }  // namespace

@@ -137,6 +137,9 @@ TEST(Sparse, RejectsBadInput) {
   few = {};
   few.fit_max_points = 5;
   EXPECT_THROW(segmentSparse(m, adj, sparse, few), Error);
+  few = {};
+  few.recover_whole_retry_share = 1.5;  // a share
+  EXPECT_THROW(segmentSparse(m, adj, sparse, few), Error);
   // Empty mesh: no regions, no crash.
   Mesh e;
   const SparseResult r = segmentSparse(e, buildAdjacency(e), {});

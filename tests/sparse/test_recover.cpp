@@ -90,8 +90,9 @@ TEST(SparseRecover, FineCylinderFilletStillRecovered) {
 // A finely meshed freeform sheet, every face sparse (as typing re-segments
 // a freeform region): each seed fits a cylinder while short, and the seeds
 // whose radius is larger than the sheet take all of it. Before the sheet
-// was refitted whole for each such seed: 103 patches fitted per face on
-// this sheet (0.85 s), 10 now, with the same regions (3262, 9 recovered).
+// was refitted whole for each such seed (recover_whole_retry_share 0): 103
+// patches fitted per face on this sheet (0.85 s), 10 now, with the same
+// regions (3262, 9 recovered).
 TEST(SparseRecover, AChainThatFailedWholeIsNotRefitted) {
   Builder B;
   const int n = 50;
@@ -107,4 +108,9 @@ TEST(SparseRecover, AChainThatFailedWholeIsNotRefitted) {
   const SparseResult r = segmentSparse(m, adj, std::vector<uint8_t>(m.numFaces(), 0), SparseParams{});
   EXPECT_LT(r.recover_fitted, 20 * m.numFaces());
   EXPECT_GT(r.recovered, 0u);
+  // recover_whole_retry_share 0: refitted whole after each failed seed.
+  SparseParams every;
+  every.recover_whole_retry_share = 0;
+  const SparseResult r0 = segmentSparse(m, adj, std::vector<uint8_t>(m.numFaces(), 0), every);
+  EXPECT_GT(r0.recover_fitted, 50 * m.numFaces());
 }
