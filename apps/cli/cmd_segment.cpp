@@ -49,8 +49,10 @@ int runSegment() {
   const Segmentation seg = segment(lm.mesh, params, [&](std::string_view s, double f) { return bar.update(s, f); });
   bar.finish();
 
-  // Compose every output in memory first; each is then written atomically.
-  const std::string pred = encodePredictions(seg);
+  // Compose the predictions and the report first (the report's total
+  // includes them); each output is written atomically, the predictions
+  // freed before the PLY is composed (13 MB at 1M triangles).
+  std::string pred = encodePredictions(seg);
   ReportInput ri;
   ri.file = fs::path(g.in.path).filename().string();
   ri.format = lm.format;
@@ -65,6 +67,7 @@ int runSegment() {
   const double total = ri.total_seconds;
 
   writeFileAtomic(g.prefix + ".pred.txt", pred);
+  std::string().swap(pred);
   writeFileAtomic(g.prefix + ".json", report);
   writeFileAtomic(g.prefix + ".ply", encodeSegmentPly(lm.mesh, seg));
   std::string extra;

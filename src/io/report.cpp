@@ -33,8 +33,14 @@ Json primitiveJson(SurfaceType type, const Primitive& p) {
 }
 
 std::string encodePredictions(const Segmentation& seg) {
+  // Sized exactly first (a growth step held two copies: 13 MB each at 1M).
+  std::vector<size_t> line_of_region(seg.regions.size());
+  for (size_t r = 0; r < seg.regions.size(); ++r)
+    line_of_region[r] = std::to_string(r).size() + 2 + std::string_view(toString(seg.regions[r].type)).size();
+  size_t size = 0;
+  for (const int32_t r : seg.region_of_face) size += r >= 0 ? line_of_region[size_t(r)] : 12;  // "-1 freeform\n"
   std::string pred;
-  pred.reserve(seg.region_of_face.size() * 12);
+  pred.reserve(size);
   for (const int32_t r : seg.region_of_face) {
     pred += std::to_string(r);
     pred += ' ';

@@ -81,6 +81,10 @@ std::string encodePly(const Mesh& mesh, const std::vector<uint8_t>& rgb, const s
   if (!region.empty()) s += "property int region\n";
   if (!type.empty()) s += "property uchar type\n";
   s += "end_header\n";
+  // The exact size: no doubling growth (on a 1M-triangle mesh the string
+  // is 25 MB, and a growth step held old and new copies at once).
+  const size_t per_face = 1 + 12 + (rgb.empty() ? 0 : 3) + (region.empty() ? 0 : 4) + (type.empty() ? 0 : 1);
+  s.reserve(s.size() + 12 * mesh.numVertices() + per_face * nf);
   for (const Vec3& p : mesh.positions) { putF(s, float(p.x)); putF(s, float(p.y)); putF(s, float(p.z)); }
   for (size_t f = 0; f < nf; ++f) {
     putRaw<uint8_t>(s, 3);
