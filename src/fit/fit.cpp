@@ -21,6 +21,7 @@
 #include "fit/basis.h"
 #include "fit/covariance.h"
 #include "fit/lm.h"
+#include "fit/subsample.h"
 
 namespace cadseg {
 namespace {
@@ -65,23 +66,6 @@ bool fitCircle2(const std::vector<double>& u, const std::vector<double>& v, doub
   if (!(r2 > 0) || !std::isfinite(r2)) return false;
   r = std::sqrt(r2);
   return true;
-}
-
-// Deterministic subsample to at most cap points (stride), with normals.
-void subsample(const std::vector<Vec3>& pts, const std::vector<Vec3>& nrm, size_t cap, std::vector<Vec3>& p_out,
-               std::vector<Vec3>& n_out) {
-  if (pts.size() <= cap) {
-    p_out = pts;
-    n_out = nrm;
-    return;
-  }
-  p_out.clear();
-  n_out.clear();
-  for (size_t k = 0; k < cap; ++k) {
-    const size_t i = k * pts.size() / cap;
-    p_out.push_back(pts[i]);
-    if (nrm.size() == pts.size()) n_out.push_back(nrm[i]);
-  }
 }
 
 // Initial axis candidates: hint, normals' Gauss-map plane, else the three
@@ -234,7 +218,7 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts_in, const std:
                                      const Vec3& axis_hint, size_t max_points) {
   if (pts_in.size() < 5) return std::nullopt;
   std::vector<Vec3> pts, normals;
-  subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
+  fit::subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
   const fit::LmOptions stop = roundOffStop(pts);
   std::optional<FitResult> best;
@@ -294,7 +278,7 @@ std::optional<FitResult> fitCone(const std::vector<Vec3>& pts_in, const std::vec
                                  const Vec3& axis_hint, size_t max_points) {
   if (pts_in.size() < 6) return std::nullopt;
   std::vector<Vec3> pts, normals;
-  subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
+  fit::subsample(pts_in, normals_in, std::max<size_t>(max_points, 6), pts, normals);
   const Vec3 c0 = centroid(pts);
   const fit::LmOptions stop = roundOffStop(pts);
   std::optional<FitResult> best;

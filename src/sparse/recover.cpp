@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fit/subsample.h"
 #include "mesh/union_find.h"
 #include "sparse/run.h"
 
@@ -97,12 +98,7 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
       // stride subsample), the RMS on all.
       if (pts.size() > prm_.fit_max_points) {
         std::vector<Vec3> sp, sn;
-        const size_t cap = prm_.fit_max_points;
-        for (size_t k = 0; k < cap; ++k) {
-          const size_t i = k * pts.size() / cap;
-          sp.push_back(pts[i]);
-          sn.push_back(nrm[i]);
-        }
+        fit::subsample(pts, nrm, prm_.fit_max_points, sp, sn);
         f = fit(sp, sn);
         if (f) f = evaluateFit(f->prim, pts);
       } else {

@@ -21,9 +21,10 @@ void addPatch(std::vector<Vec3>& P, std::vector<double>& c, double x0, double s,
     }
 }
 
-// The paper's algorithm, naively: every point a seed, O(n) window sums.
+// The paper's algorithm, naively: every point a seed, O(n) window sums
+// (their count added to *windows when given).
 std::vector<std::array<double, 4>> naiveModes(const std::vector<Vec3>& P, const std::vector<double>& c, double hg,
-                                              double hc, const MeanShiftParams& mp) {
+                                              double hc, const MeanShiftParams& mp, size_t* windows = nullptr) {
   std::vector<std::array<double, 4>> modes;
   for (size_t s = 0; s < P.size(); ++s) {
     Vec3 y = P[s];
@@ -33,6 +34,7 @@ std::vector<std::array<double, 4>> naiveModes(const std::vector<Vec3>& P, const 
       double sc = 0, n = 0;
       for (size_t i = 0; i < P.size(); ++i)
         if (norm(P[i] - y) <= hg && std::abs(c[i] - yc) <= hc) { sp += P[i]; sc += c[i]; n += 1; }
+      if (windows) ++*windows;
       const Vec3 ny = sp / n;
       const double nc = sc / n;
       const bool done = norm(ny - y) <= mp.tolerance * hg && std::abs(nc - yc) <= mp.tolerance * hc;
@@ -158,23 +160,7 @@ TEST(DenseMeanShift, MeetingTrajectoriesAreFollowedOnce) {
   const MeanShiftParams mp;
   const auto r = meanShift(P, c, 0.6, 0.5, mp);
   size_t own = 0;  // the iterations of the trajectories run one by one
-  for (size_t s = 0; s < P.size(); ++s) {
-    Vec3 y = P[s];
-    double yc = c[s];
-    for (int it = 0; it < mp.max_iterations; ++it) {
-      Vec3 sp{};
-      double sc = 0, n = 0;
-      for (size_t i = 0; i < P.size(); ++i)
-        if (norm(P[i] - y) <= 0.6 && std::abs(c[i] - yc) <= 0.5) { sp += P[i]; sc += c[i]; n += 1; }
-      ++own;
-      const Vec3 ny = sp / n;
-      const double nc = sc / n;
-      const bool done = norm(ny - y) <= mp.tolerance * 0.6 && std::abs(nc - yc) <= mp.tolerance * 0.5;
-      y = ny;
-      yc = nc;
-      if (done) break;
-    }
-  }
+  naiveModes(P, c, 0.6, 0.5, mp, &own);
   ASSERT_EQ(r.num_clusters, 3u);
   for (size_t i = 0; i < P.size(); ++i) EXPECT_EQ(r.cluster[i], int32_t(i / 400));
   EXPECT_LT(r.windows, 3 * own / 4);  // measured 5184 of 8400
