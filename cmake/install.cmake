@@ -18,6 +18,10 @@ if(TARGET cadseg_brep)
   install(EXPORT cadseg-brepTargets NAMESPACE cadseg:: DESTINATION ${CADSEG_CMAKE_DIR})
 endif()
 install(TARGETS cadseg_cli)
+# The STEP verbs' helper (apps/cli/CMakeLists.txt), found by `cadseg` there.
+if(TARGET cadseg_occt)
+  install(TARGETS cadseg_occt DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/cadseg)
+endif()
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cadsegConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/cadsegConfig.cmake INSTALL_DESTINATION ${CADSEG_CMAKE_DIR})

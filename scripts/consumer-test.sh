@@ -19,3 +19,12 @@ cmake -S examples/consumer -B "$TMP/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -
 cmake --build "$TMP/build" > "$TMP/build.log" || { cat "$TMP/build.log"; exit 1; }
 "$TMP/build/consumer"
 echo "consumer-test: examples/consumer built and passed against an installed cadseg"
+# The installed tool runs its STEP verbs through the installed helper
+# (libexec/cadseg/cadseg-occt): a B-rep of the demo part, meshed back.
+if [ -x "$BUILD/cadseg-occt" ]; then
+  "$TMP/prefix/bin/cadseg" demo --out "$TMP/demo" > /dev/null
+  "$TMP/prefix/bin/cadseg" brep "$TMP/demo/filleted_block.stl" -o "$TMP/demo/b" --quiet
+  "$TMP/prefix/bin/cadseg" tessellate "$TMP/demo/b.step" -o "$TMP/demo/t" --quiet
+  test -s "$TMP/demo/t.gt.txt"
+  echo "consumer-test: the installed cadseg ran brep and tessellate through its cadseg-occt helper"
+fi

@@ -48,7 +48,13 @@ LoadedMesh loadMesh(const MeshInputOptions& opt);
 // Throws cadseg::Error when the folder of an output PREFIX does not exist.
 void requireOutputFolder(const std::string& prefix);
 
-// Throws the cadseg::Error of a build without Open CASCADE (STEP verbs).
+// The command line (main's argv), kept for requireOcct.
+void setCommandLine(char** argv);
+
+// Called by a STEP verb's run() in a `cadseg` compiled without
+// CADSEG_HAVE_OCCT: execs the cadseg-occt helper on the same command line
+// where the build has one, else throws the cadseg::Error of a build without
+// Open CASCADE.
 [[noreturn]] void requireOcct();
 
 // Prints a warning line on stderr ("cadseg: warning: ...").

@@ -29,6 +29,9 @@ struct BrepOptions {
   bool quiet = false;
 } g;
 
+// The code that needs Open CASCADE: in the cadseg-occt helper (common.cpp,
+// requireOcct); `cadseg` itself parses the options and hands over.
+#ifdef CADSEG_HAVE_OCCT
 nlohmann::ordered_json stepJson(const StepSolidInfo& s) {
   return {{"solids", s.solids}, {"faces", s.faces}, {"valid", s.valid}, {"volume", s.volume}};
 }
@@ -84,6 +87,9 @@ int runBrep() {
   }
   return 0;
 }
+#else
+int runBrep() { requireOcct(); }
+#endif
 
 CommandRegistrar reg{
     {"brep", 35,

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   preferHugePages(argv);
   keepFreedMemory();
   using namespace cadseg::cli;
+  setCommandLine(argv);
   CLI::App app{"cadseg — segment CAD triangle meshes into planes, cylinders, cones and blend regions\n"
                "(Xiao, Lin, Xian, Gao: CAD mesh model segmentation by clustering, 2011, and beyond).\n"
                "Run `cadseg VERB --help` for each verb's options."};
