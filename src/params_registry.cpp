@@ -283,6 +283,9 @@ void typingParams(List& l) {
   l.count(F(typing, tiny_region_faces), {}, 0, kCount, "faces",
           "typing: regions of at most this many faces are dissolved into neighbours whose surface holds their faces "
           "(0 = off)");
+  l.boolean(F(typing, absorb_tiny), {},
+            "typing: after the merging, tiny freeform, sphere, torus and one-face plane regions join the larger "
+            "freeform region beside them");
   l.count(F(typing, facet_chain_min), "--facet-chain-min", 0, kCount, "regions",
           "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   l.count(F(typing, facet_max_faces), {}, 0, kCount, "faces", "typing: a plane region of at most this many faces counts as a facet");

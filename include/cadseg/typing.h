@@ -119,6 +119,11 @@ struct TypingParams {
   // faces are planar on any surface (a grid quad): such a region is also
   // never kept apart as lying exactly on its own surface in the merging.
   uint32_t tiny_region_faces = 4;
+  // After the merging, what is left of a tiny region that is no evidence of
+  // a surface of its own (freeform, sphere or torus, or a plane of one
+  // face) joins the freeform region, larger in area, that it shares the
+  // longest boundary with (needs tiny_region_faces > 0).
+  bool absorb_tiny = true;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar

@@ -38,6 +38,7 @@ struct State {
   std::vector<Region> typed;                 // per region
   std::optional<RegionGraph> graph;          // from the merging on
   std::vector<Region> result;                // refit.cpp: the final regions
+  std::vector<uint8_t> absorbed;             // per region: joined its root in absorb_tiny.cpp (empty: none)
 
   int32_t size() const { return int32_t(faces.size()); }
   // Region r gives way to its pieces: the first keeps id r, the others get
@@ -62,6 +63,9 @@ void buildGraph(const Context& cx, State& st);
 void mergeSurfaces(const Context& cx, State& st);
 // facet_chains.cpp: chains of tiny smooth-joined planes become one region.
 void chainFacets(const Context& cx, State& st);
+// absorb_tiny.cpp: tiny regions with no surface of their own join the
+// freeform region beside them.
+void absorbTiny(const Context& cx, State& st);
 // refit.cpp: merged roots refitted, regions numbered by first face.
 void refitAndRenumber(const Context& cx, State& st);
 

@@ -25,9 +25,12 @@ void refitAndRenumber(const Context& cx, State& st) {
     rof2[f] = newid[root];
     out[newid[root]].faces.push_back(f);
   }
+  // Regions absorbed into a freeform root (absorb_tiny.cpp) take no part in
+  // its fit: their faces are added to the refitted region.
+  auto absorbed = [&](int32_t r) { return !st.absorbed.empty() && st.absorbed[r]; };
   std::vector<int32_t> members(n, 0);
   for (int32_t r = 0; r < n; ++r)
-    if (!st.faces[r].empty()) ++members[g.find(r)];
+    if (!st.faces[r].empty() && !absorbed(r)) ++members[g.find(r)];
   std::vector<int32_t> roots;
   for (int32_t r = 0; r < n; ++r)
     if (!st.faces[r].empty() && g.find(r) == r) roots.push_back(r);
@@ -37,13 +40,19 @@ void refitAndRenumber(const Context& cx, State& st) {
       const int32_t r = roots[i];
       const Primitive& pr = g.prim[r];
       Region& o = out[newid[r]];
+      double extra = 0;  // the absorbed faces' area
+      std::vector<uint32_t> fs = o.faces;
+      if (!st.absorbed.empty()) {
+        std::erase_if(fs, [&](uint32_t f) { return absorbed(st.rof[f]) && (extra += cx.fm.area[f], true); });
+      }
       if (members[r] == 1) {
-        std::vector<uint32_t> fs = std::move(o.faces);
+        std::vector<uint32_t> all = std::move(o.faces);
         o = st.typed[r];
-        o.faces = std::move(fs);
+        o.faces = std::move(all);
+        o.area += extra;
       } else {
-        std::vector<uint32_t> fs = o.faces;
-        o = cx.type(o.faces, pr);
+        std::vector<uint32_t> all = std::move(o.faces);
+        o = cx.type(fs, pr);
         // Absorbed fragments may spoil the union's fit: the surface is still
         // the one the largest member defined.
         if (o.type == SurfaceType::Freeform && pr.type != SurfaceType::Freeform) {
@@ -51,6 +60,8 @@ void refitAndRenumber(const Context& cx, State& st) {
           o.fit = pr;
           o.rms = evaluateFit(pr, sampleFaces(cx.m, cx.fm, fs).pts).rms;
         }
+        o.faces = std::move(all);
+        o.area += extra;
       }
       o.id = uint32_t(newid[r]);
     }

@@ -17,7 +17,7 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics&
                          std::vector<Region>& regions, const TypingParams& p, const Resegment& resegment,
                          std::vector<TypingPassTime>* pass_times, const std::vector<uint32_t>* input_face) {
   const Context cx{m, adj, metrics, p, resegment, input_face};
-  State st{rof, regions, {}, {}, {}, {}, {}, {}};
+  State st{rof, regions, {}, {}, {}, {}, {}, {}, {}};
   // The passes in order; each runs when its parameters enable it.
   struct Pass {
     const char* name;
@@ -41,6 +41,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics&
       {"merge_surfaces", p.merge, mergeSurfaces},
       // Chains of tiny smooth-joined planes become one region (facet_chains.cpp).
       {"facet_chains", p.merge && p.facet_chain_min > 0, chainFacets},
+      // Tiny freeform, sphere, torus and one-face plane regions join the freeform beside them (absorb_tiny.cpp).
+      {"absorb_tiny", p.merge && p.tiny_region_faces > 0 && p.absorb_tiny, absorbTiny},
       // Merged regions refitted, all numbered by first face (refit.cpp).
       {"refit", true, refitAndRenumber},
   };

@@ -97,8 +97,11 @@ TEST(BrepBspline, FreeformTopIsOneBsplineFaceOfAValidClosedSolid) {
   for (const std::string& w : r.warnings) ADD_FAILURE() << "warning: " << w;
   // The round trip labels the top's triangles with the B-spline face.
   ASSERT_EQ(r.face_of_triangle.size(), bb.mesh.numFaces());
-  for (uint32_t f = 0; f < bb.mesh.numFaces(); ++f)
-    if (bb.seg.region_of_face[f] == 5) EXPECT_EQ(r.face_of_triangle[f], 5) << "triangle " << f;
+  for (uint32_t f = 0; f < bb.mesh.numFaces(); ++f) {
+    if (bb.seg.region_of_face[f] == 5) {
+      EXPECT_EQ(r.face_of_triangle[f], 5) << "triangle " << f;
+    }
+  }
 }
 
 TEST(BrepBspline, JsonAndStepSayBspline) {

@@ -65,9 +65,9 @@ Scores roundTrip(const Built& b, const std::vector<int32_t>& labels) {
 
 // buildBrep on a shared mesh (read and welded as the CLI does), segmented
 // with default parameters.
-BrepResult buildShared(const std::string& relative) {
+BrepResult buildShared(const std::string& relative, const PipelineParams& p = {}) {
   const Mesh mesh = weld(readMesh(test::dataDir() + "/" + relative).mesh).mesh;
-  return buildBrep(mesh, segment(mesh));
+  return buildBrep(mesh, segment(mesh, p));
 }
 
 size_t warningsWith(const BrepResult& r, const std::string& text) {
@@ -166,13 +166,16 @@ TEST(BrepBuild, MismatchedSegmentationIsAnError) {
   EXPECT_THROW(buildBrep(fx.mesh, seg), Error);
 }
 
-// synth/s44: boundary vertices of a few regions project onto one point, so a
-// chain has a zero-length segment with no edge. Such a face is faceted with
-// that reason (it crashed OCCT's wire builder before), and the B-rep stays a
-// valid solid.
+// synth/s44 segmented without typing.absorb_tiny (its tiny regions are
+// those that made the case): boundary vertices of a few regions project
+// onto one point, so a chain has a zero-length segment with no edge. Such a
+// face is faceted with that reason (it crashed OCCT's wire builder before),
+// and the B-rep stays a valid solid.
 TEST(BrepBuild, DegenerateBoundaryEdgeFacetsTheFaceInsteadOfCrashing) {
   if (!test::haveData()) GTEST_SKIP() << "no shared data";
-  const BrepResult r = buildShared("synth/s44.stl");
+  PipelineParams p;
+  p.typing.absorb_tiny = false;
+  const BrepResult r = buildShared("synth/s44.stl", p);
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.solids, 1u);
   EXPECT_GE(warningsWith(r, "a boundary edge is degenerate"), 1u);

@@ -49,11 +49,11 @@ struct PassRig {
     int32_t n = 0;
     for (int32_t r : rof) n = std::max(n, r + 1);
     input.resize(size_t(n));
-    st.emplace(typing::State{rof, input, {}, {}, {}, {}, {}, {}});
+    st.emplace(typing::State{rof, input, {}, {}, {}, {}, {}, {}, {}});
   }
   PassRig(const PassRig&) = delete;
   PassRig& operator=(const PassRig&) = delete;
-  typing::Context cx() const { return {s, adj, fm, p, resegment}; }
+  typing::Context cx() const { return {s, adj, fm, p, resegment, nullptr}; }
   // The first two passes: bodies and per-region typing.
   void typeAll() {
     typing::splitBodies(cx(), *st);
