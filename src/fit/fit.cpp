@@ -177,9 +177,10 @@ void accumulateNormal(const std::vector<Vec3>& pts, const Vec3& c, const Vec3& a
     const auto [h, rho, u] = radial(d, a);
     if (!(rho > 0)) continue;
     const double r = row(d, h, rho, u, J);
-    JtJ.noalias() += J * J.transpose();
+    fit::addOuterLower(JtJ, J);
     g.noalias() += J * r;
   }
+  fit::mirrorLower(JtJ);
 }
 
 // The axis a = (A0 + B1 p0 + B2 p1) / |.|, its derivatives along p0 and

@@ -79,9 +79,10 @@ std::optional<FitResult> fitSphere(const std::vector<Vec3>& pts) {
       if (!(len > 0)) continue;
       Eigen::Vector4d J;
       J << -d / len, -1.0;
-      N += J * J.transpose();
+      fit::addOuterLower(N, J);
       rhs += J * (len - y[3]);
     }
+    fit::mirrorLower(N);
     JtJ = N;
     g = rhs;
   };

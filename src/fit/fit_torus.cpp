@@ -174,9 +174,10 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
     double r0;
     for (const auto& p : q) {
       if (!fit::torusResidualGradient(tt, fu, fv, p, r0, J)) continue;
-      N.noalias() += J * J.transpose();
+      fit::addOuterLower(N, J);
       rhs.noalias() += J * r0;
     }
+    fit::mirrorLower(N);
     JtJ = N;
     g = rhs;
   };

@@ -84,4 +84,20 @@ std::vector<double> levenbergMarquardt(std::vector<double> x0, size_t m, const L
                                        const LmRebase& rebase = {}, const LmJacobian& jacobian = {},
                                        const LmOptions& options = {});
 
+// Normal equations of a least-squares problem, one Jacobian row at a time:
+// N += J Jᵀ on the lower triangle only, mirrored once by mirrorLower (the
+// upper one is the same sums: the products commute). Each entry adds the
+// same products in the same order as the full outer product, so the same
+// bits, in 28 of 49 multiply-adds for a torus.
+template <int K>
+inline void addOuterLower(Eigen::Matrix<double, K, K>& N, const Eigen::Matrix<double, K, 1>& J) {
+  for (int j = 0; j < K; ++j)
+    for (int i = j; i < K; ++i) N(i, j) += J(i) * J(j);
+}
+template <int K>
+inline void mirrorLower(Eigen::Matrix<double, K, K>& N) {
+  for (int j = 0; j < K; ++j)
+    for (int i = j + 1; i < K; ++i) N(j, i) = N(i, j);
+}
+
 }  // namespace cadseg::fit

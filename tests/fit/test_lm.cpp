@@ -83,3 +83,18 @@ TEST(Lm, RoundOffStopsEndTheRunEarly) {
 
 }  // namespace
 }  // namespace cadseg
+
+// The normal equations on the lower triangle, mirrored, are the full outer
+// products' sums bit for bit (the fits' results do not change with it).
+TEST(Lm, LowerTriangleNormalEquationsEqualTheFullProductBitForBit) {
+  Eigen::Matrix<double, 7, 7> full = Eigen::Matrix<double, 7, 7>::Zero(), lower = full;
+  Eigen::Matrix<double, 7, 1> J;
+  for (int k = 0; k < 500; ++k) {
+    for (int i = 0; i < 7; ++i) J(i) = std::sin(0.37 * k + 1.3 * i) * std::exp(0.01 * ((k * 7 + i) % 41));
+    full.noalias() += J * J.transpose();
+    cadseg::fit::addOuterLower(lower, J);
+  }
+  cadseg::fit::mirrorLower(lower);
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) EXPECT_EQ(lower(i, j), full(i, j)) << i << ", " << j;
+}
