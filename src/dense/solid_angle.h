@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "cadseg/mesh.h"
+#include "cadseg/vec.h"
 
 namespace cadseg::dense {
 

@@ -31,7 +31,9 @@ bool noSurfaceOfItsOwn(const Primitive& pr, size_t faces) {
 void absorbTiny(const Context& cx, State& st) {
   RegionGraph& g = *st.graph;
   const size_t tiny = cx.p.tiny_region_faces;
-  auto joins = [&](int32_t r) { return !g.faces[r].empty() && g.faces[r].size() <= tiny && noSurfaceOfItsOwn(g.prim[r], g.faces[r].size()); };
+  auto joins = [&](int32_t r) {
+    return !g.faces[r].empty() && g.faces[r].size() <= tiny && noSurfaceOfItsOwn(g.prim[r], g.faces[r].size());
+  };
   auto hosts = [&](int32_t q) { return g.faces[q].size() > tiny && g.prim[q].type == SurfaceType::Freeform; };
   // Each joining root's host: the freeform root it shares the longest
   // boundary with (boundaries come longest first, then by ids), when that

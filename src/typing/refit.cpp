@@ -40,18 +40,21 @@ void refitAndRenumber(const Context& cx, State& st) {
       const int32_t r = roots[i];
       const Primitive& pr = g.prim[r];
       Region& o = out[newid[r]];
-      double extra = 0;  // the absorbed faces' area
-      std::vector<uint32_t> fs = o.faces;
-      if (!st.absorbed.empty()) {
-        std::erase_if(fs, [&](uint32_t f) { return absorbed(st.rof[f]) && (extra += cx.fm.area[f], true); });
-      }
+      // The absorbed faces' area, added to the region's own.
+      double extra = 0;
+      if (!st.absorbed.empty())
+        for (uint32_t f : o.faces)
+          if (absorbed(st.rof[f])) extra += cx.fm.area[f];
       if (members[r] == 1) {
         std::vector<uint32_t> all = std::move(o.faces);
         o = st.typed[r];
         o.faces = std::move(all);
         o.area += extra;
       } else {
-        std::vector<uint32_t> all = std::move(o.faces);
+        std::vector<uint32_t> all = std::move(o.faces), fs;  // fs: the faces fitted
+        fs.reserve(all.size());
+        for (uint32_t f : all)
+          if (!absorbed(st.rof[f])) fs.push_back(f);
         o = cx.type(fs, pr);
         // Absorbed fragments may spoil the union's fit: the surface is still
         // the one the largest member defined.
