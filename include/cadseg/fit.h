@@ -29,7 +29,8 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts, const std::ve
 std::optional<FitResult> fitCone(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
                                  const Vec3& axis_hint = {}, size_t max_points = 400);
 std::optional<FitResult> fitSphere(const std::vector<Vec3>& pts);
-std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals);
+std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
+                                  const Primitive* axis_from = nullptr);
 
 // RMS and max distance of pts to prim.
 FitResult evaluateFit(const Primitive& prim, const std::vector<Vec3>& pts);

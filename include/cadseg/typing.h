@@ -124,6 +124,13 @@ struct TypingParams {
   // face) joins the freeform region, larger in area, that it shares the
   // longest boundary with (needs tiny_region_faces > 0).
   bool absorb_tiny = true;
+  // Last: a plane region that its plane does not fit to CAD precision
+  // (exact_type_tol), whose faces fall into pieces of two or more faces each
+  // lying on a plane of its own to that precision (neighbours coplanar to
+  // max_dev_factor x exact_type_tol), is split into those pieces: planes a
+  // tenth of a degree apart pass α_p and the merges' tolerance as one.
+  // Single faces join the piece beside them. Needs exact_type_tol > 0.
+  bool split_planes = true;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar

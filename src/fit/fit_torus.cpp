@@ -107,7 +107,7 @@ bool axisFromNormalLines(const std::vector<V3>& q, const std::vector<Vec3>& norm
 
 }  // namespace
 
-std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals) {
+std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, const Primitive* axis_from) {
   const size_t n = pts.size();
   if (!normals.empty() && normals.size() != n)
     throw Error("fitTorus: normals must be empty or have one entry per point");
@@ -128,7 +128,11 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
   }
 
   V3 d, axis_point;
-  if (!axisFromNormalLines(q, normals, d, axis_point)) return std::nullopt;
+  if (axis_from) {
+    const Vec3 ap = (axis_from->point - mean) / scale;
+    axis_point = {ap.x, ap.y, ap.z};
+    d = V3(axis_from->axis.x, axis_from->axis.y, axis_from->axis.z).normalized();
+  } else if (!axisFromNormalLines(q, normals, d, axis_point)) return std::nullopt;
 
   // Meridian circle fit: (ρ − R)² + (z − z0)² = r²  →  ρ² + z² = 2Rρ + 2 z0 z + k.
   Eigen::MatrixXd A(n, 3);

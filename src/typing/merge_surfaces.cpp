@@ -38,6 +38,26 @@ bool onLargerSurface(const Context& cx, RegionGraph& g, int32_t big, int32_t sma
          maxFacetSpan(cx.m, faces, pb) <= p.max_facet_span_deg;
 }
 
+// The larger side, a cone or cylinder, lies on the smaller side's torus or
+// sphere to CAD precision, and the smaller lies on it too: the larger is
+// rows of that surface (two coaxial circles lie on a cone as well) and joins
+// it, the union keeping the torus or sphere. A piece of a torus's rows that
+// its own fit found exact would otherwise cut the rows' chain
+// (row_chains.cpp). Not a plane: a disk's vertices are all on its rim, and
+// the rim is a circle of the fillet beside it.
+bool onSmallerBlend(const Context& cx, RegionGraph& g, int32_t big, int32_t small) {
+  const Primitive& ps = g.prim[small];
+  const SurfaceType tb = g.prim[big].type;
+  if (ps.type != SurfaceType::Torus && ps.type != SurfaceType::Sphere) return false;
+  if ((tb != SurfaceType::Cone && tb != SurfaceType::Cylinder) || g.faces[small].size() <= cx.p.tiny_region_faces)
+    return false;
+  // The larger side first: its first vertex off the surface ends the test.
+  const double tol = exactTolerance(cx.p, g.size(big));
+  if (maxDeviation(cx.m, g.faces[big], ps, tol) > tol) return false;
+  const double own = exactTolerance(cx.p, g.size(small));
+  return maxDeviation(cx.m, g.faces[small], ps, own) <= own;
+}
+
 // One round over the current boundaries; returns whether anything merged.
 bool mergeRound(const Context& cx, State& st) {
   const TypingParams& p = cx.p;
@@ -52,6 +72,11 @@ bool mergeRound(const Context& cx, State& st) {
     const int32_t big = g.area[a] >= g.area[c] ? a : c, small = big == a ? c : a;
     if (onLargerSurface(cx, g, big, small)) {
       g.unite(small, big);
+      changed = true;
+      continue;
+    }
+    if (onSmallerBlend(cx, g, big, small)) {
+      g.unite(big, small);  // the root keeps the smaller side's surface
       changed = true;
       continue;
     }

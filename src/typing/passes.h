@@ -69,6 +69,9 @@ void absorbTiny(const Context& cx, State& st);
 // refit.cpp: merged roots refitted, regions numbered by first face.
 void refitAndRenumber(const Context& cx, State& st);
 
+// split_planes.cpp: final plane regions that faces of several planes, each
+// exact to CAD precision, make up are split into those planes.
+void splitPlanes(const Context& cx, State& st);
 // Pieces of one region for the passes above (global face ids, ascending).
 using Pieces = std::vector<std::vector<uint32_t>>;
 // blends.cpp: the grown spheres and tori of one freeform region, then the

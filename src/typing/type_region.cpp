@@ -27,11 +27,40 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // Fits by type, each computed once (plane .. torus).
   std::optional<FitResult> fits[5];
   bool fitted[5] = {};
-  auto fitOf = [&](SurfaceType t) -> const std::optional<FitResult>& {
+  auto fitOnce = [&](SurfaceType t) -> const std::optional<FitResult>& {
     const int i = int(t);
     if (!fitted[i]) fits[i] = s.pts.size() >= minPoints(t) ? fitType(t, s, t == hint.type ? hint.axis : Vec3{}) : std::nullopt;
     fitted[i] = true;
     return fits[i];
+  };
+  // A narrow torus band (a few rows of a roll) leaves the normal lines'
+  // axis too rough for the torus fit to find its way from; a cone through
+  // the band has the torus's axis. Where the plain fit does not hold, the
+  // torus is fitted again from the cone's axis, and kept only when it holds
+  // the vertices to CAD precision (exact_type_tol: a torus found this way
+  // within the looser tolerance is a freeform face's approximation), and
+  // only on a region of at least twice minPoints: a few faces of a
+  // B-spline lie on some torus to that precision as well.
+  // A large region's retry runs on a stride subsample (kSub points, as the
+  // exact tier below) and is checked on every vertex.
+  constexpr size_t kSub = 1024;
+  const bool large = s.pts.size() > 2 * kSub;
+  bool torus_retried = false;
+  auto fitOf = [&](SurfaceType t) -> const std::optional<FitResult>& {
+    const std::optional<FitResult>& f = fitOnce(t);
+    if (t != SurfaceType::Torus || torus_retried || (f && accepts(*f, tol, p))) return f;
+    torus_retried = true;
+    if (s.pts.size() < 2 * minPoints(SurfaceType::Torus)) return f;
+    if (const std::optional<FitResult>& cone = fitOnce(SurfaceType::Cone)) {
+      Sample sub;
+      if (large)
+        for (size_t i = 0, stride = s.pts.size() / kSub; i < s.pts.size(); i += stride)
+          sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
+      std::optional<FitResult> alt = fitTorus(large ? sub.pts : s.pts, large ? sub.nrm : s.nrm, &cone->prim);
+      if (alt && large) alt = evaluateFit(alt->prim, s.pts);
+      if (alt && p.exact_type_tol > 0 && accepts(*alt, p.exact_type_tol, p)) fits[int(t)] = alt;
+    }
+    return fits[int(t)];
   };
   // Fit f of type t types the region at tolerance tl: its vertices, facet
   // normals and facet spans agree.
@@ -47,8 +76,6 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // the region's fit (the full fit would only move it within float noise);
   // elsewhere the exact tier costs one pass over the vertices per type.
   const double exact = p.exact_type_tol;
-  constexpr size_t kSub = 1024;
-  const bool large = s.pts.size() > 2 * kSub;
   auto subsampleFit = [&](SurfaceType t) -> std::optional<FitResult> {
     Sample sub;
     const size_t stride = s.pts.size() / kSub;

@@ -45,6 +45,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics&
       {"absorb_tiny", p.merge && p.tiny_region_faces > 0 && p.absorb_tiny, absorbTiny},
       // Merged regions refitted, all numbered by first face (refit.cpp).
       {"refit", true, refitAndRenumber},
+      // Plane regions that are near-coplanar planes, to CAD precision, split into them (split_planes.cpp).
+      {"split_planes", p.split_planes && p.exact_type_tol > 0, splitPlanes},
   };
   // Progress (and a cancel check) between passes: the share is the passes done.
   const size_t n = std::size(passes);

@@ -171,3 +171,30 @@ TEST(FitTorus, ResidualGradientMatchesDifferences) {
   Eigen::Matrix<double, 7, 1> J;
   EXPECT_FALSE(fit::torusResidualGradient(t, {1, 0, 0}, {0, 1, 0}, {0, 0, 2}, e, J));
 }
+
+// axis_from: the fit starts from that primitive's axis line instead of the
+// normal lines' (here each normal tilted by about 15 degrees): from an axis
+// a little off, a narrow band of a roll's inner side ends on its torus.
+TEST(FitTorus, StartsFromAGivenAxisLine) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> tilt(0, 0.25);
+  const double R = 14.32, r = 3;
+  std::vector<Vec3> pts, nrm;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double u = 3.3 * i / 39, v = (20.0 * std::numbers::pi / 180.0) * j / 3;
+      const Vec3 radial{std::cos(u), std::sin(u), 0};
+      const Vec3 n = radial * -std::cos(v) + Vec3{0, 0, -std::sin(v)};
+      pts.push_back(Vec3{0, 0, 61} + radial * R + n * r);
+      nrm.push_back(normalized(n + Vec3{tilt(rng), tilt(rng), tilt(rng)}));
+    }
+  Primitive axis;
+  axis.type = SurfaceType::Cone;
+  axis.point = {0.05, -0.03, 70};
+  axis.axis = normalized(Vec3{0.01, 0.005, 1});
+  const auto f = fitTorus(pts, nrm, &axis);
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f->prim.radius, R, 1e-7 * R);
+  EXPECT_NEAR(f->prim.radius2, r, 1e-7 * R);
+  EXPECT_LT(f->max_dev, 1e-8 * R);
+}

@@ -3,9 +3,11 @@
 // one cylinder; its caps stay planes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "cadseg/synth.h"
+#include "mesh_builder.h"
 #include "typing/typing_util.h"
 
 using namespace cadseg;
@@ -50,4 +52,35 @@ TEST(TypingMergeSurfaces, CylinderHalvesMergeIntoOneCylinder) {
 TEST(TypingMergeSurfaces, PlanesAtAnEdgeStayApart) {
   const Fixture fx = box();
   EXPECT_EQ(mergeBrepFaces(fx, {}).size(), 6u);
+}
+
+// Four rows of a torus (R 41, r 4, the tube turning 8 degrees a row) all
+// around the axis, 64 columns; columns 0-7 of all rows are one region (a
+// piece cutting across the rows: it lies exactly on the torus), the rest
+// of each row a region of its own (one row: two circles, typed a cone).
+// Each row's chain through its neighbours meets the torus piece beside the
+// next row, so the chain gives up (row_chains.cpp); the rows lie exactly on
+// the piece's torus and join it: one torus region (bench/modes' mode3_hub).
+TEST(TypingMergeSurfaces, ConeRowsJoinTheExactTorusPieceTheyLieOn) {
+  test::MeshBuilder B;
+  const double R = 41, r = 4;
+  auto at = [&](int i, int j) {
+    const double u = 2 * M_PI * (i % 64) / 64, v = (8.0 * M_PI / 180.0) * (j + 1);
+    const double rho = R + r * std::cos(v);
+    return Vec3{rho * std::cos(u), rho * std::sin(u), r * std::sin(v)};
+  };
+  std::vector<int32_t> labels;
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 4; ++j) {
+      B.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      labels.insert(labels.end(), 2, i < 8 ? 0 : 1 + j);
+    }
+  test::PassRig rig(normalized(B.mesh), labels);
+  rig.typeAll();
+  ASSERT_EQ(rig.st->size(), 5);
+  for (int32_t k = 0; k < rig.st->size(); ++k)  // the piece (face 0's) a torus, the rows cones
+    ASSERT_EQ(rig.st->typed[k].type, k == rig.st->rof[0] ? SurfaceType::Torus : SurfaceType::Cone) << k;
+  const std::vector<Region> rs = rig.mergeWith(typing::mergeSurfaces);
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_EQ(rs[0].type, SurfaceType::Torus);
 }

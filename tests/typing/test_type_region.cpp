@@ -2,7 +2,10 @@
 // surface type as it, with its exact radius (scaled frame).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cadseg/synth.h"
+#include "mesh_builder.h"
 #include "typing/typing_util.h"
 
 using namespace cadseg;
@@ -55,4 +58,46 @@ TEST(TypingTypeRegion, FineTorusStripTypesAsTheTorusItLiesOnExactly) {
   TypingParams off;
   off.exact_type_tol = 0;
   EXPECT_EQ(typeFaces(s, fm, strip, off).type, SurfaceType::Cylinder);
+}
+
+// Three rows of a roll's inner side (a torus R 14.32, r 3, its tube turning
+// 20 degrees over the rows) around 190 degrees of the axis, its four circles
+// cut into 20, 37, 24 and 19 points as a mesher does (rows zipped between
+// them), as one region: the normal lines of so narrow a band put the torus
+// fit's start too far off (it ends near a sphere), a cone through the band
+// has the axis, and the fit from there holds the vertices exactly
+// (bench/modes' mode4_handle rolls).
+TEST(TypingTypeRegion, NarrowTorusBandTypesAsItsTorusFromTheConesAxis) {
+  test::MeshBuilder B;
+  const double R = 14.32, r = 3, arc = 190.0 * M_PI / 180.0;
+  const int count[4] = {20, 37, 24, 19};
+  auto at = [&](int j, int i) {
+    const double u = arc * i / (count[j] - 1), v = (20.0 * M_PI / 180.0) * j / 3;
+    const double rho = R - r * std::cos(v);
+    return Vec3{float(rho * std::cos(u)), float(rho * std::sin(u)), float(61.0 - r * std::sin(v))};  // as STL stores it
+  };
+  for (int j = 0; j < 3; ++j) {
+    int a = 0, b = 0;  // zip circle j (a) and j + 1 (b) by the smaller next angle
+    while (a < count[j] - 1 || b < count[j + 1] - 1) {
+      const double na = a < count[j] - 1 ? double(a + 1) / (count[j] - 1) : 2.0;
+      const double nb = b < count[j + 1] - 1 ? double(b + 1) / (count[j + 1] - 1) : 2.0;
+      if (na <= nb) {
+        B.tri(at(j, a), at(j, a + 1), at(j + 1, b));
+        ++a;
+      } else {
+        B.tri(at(j, a), at(j + 1, b + 1), at(j + 1, b));
+        ++b;
+      }
+    }
+  }
+  const Mesh s = normalized(B.mesh);
+  const FaceMetrics fm = faceMetrics(s);
+  std::vector<uint32_t> all(s.numFaces());
+  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+  const Region t = typeFaces(s, fm, all, {});
+  ASSERT_EQ(t.type, SurfaceType::Torus);
+  EXPECT_LT(t.rms, 1e-7);
+  const double k = norm(s.positions[0] - s.positions[1]) / norm(B.mesh.positions[0] - B.mesh.positions[1]);
+  EXPECT_NEAR(t.fit.radius / k, R, 1e-4);
+  EXPECT_NEAR(t.fit.radius2 / k, r, 1e-4);
 }

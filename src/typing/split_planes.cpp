@@ -1,0 +1,148 @@
+// Planes closer than the merging can tell (beyond the paper; issue 15,
+// mode 5): §4.1's patches join faces whose normals are within α_p (about
+// 0.26°) and the merges join planes within fit_rel_tol, so faces of planes
+// a tenth of a degree apart end in one plane region. A CAD tessellation's
+// plane faces are coplanar to float noise, so a final plane region that its
+// plane does not fit to that precision, but whose faces fall into pieces
+// that each lie exactly on a plane of their own, is those planes. Runs after
+// the refit, on the final regions; renumbers them by first face.
+#include <algorithm>
+
+#include "typing/accept.h"
+#include "typing/passes.h"
+#include "typing/sample.h"
+
+namespace cadseg::typing {
+
+namespace {
+
+// Distance of point x from face f's plane.
+double offPlane(const Context& cx, uint32_t f, const Vec3& x) {
+  return std::abs(dot(cx.fm.normal[f], x - cx.m.positions[cx.m.triangles[f][0]]));
+}
+
+// Faces f and g (neighbours) lie on one plane to within tol: the corners of
+// one are on the other's plane, read from the face whose plane is the better
+// conditioned (the larger: a needle's normal carries more float noise).
+bool coplanar(const Context& cx, uint32_t f, uint32_t g, double tol) {
+  const uint32_t big = cx.fm.area[f] >= cx.fm.area[g] ? f : g, small = big == f ? g : f;
+  for (uint32_t v : cx.m.triangles[small])
+    if (offPlane(cx, big, cx.m.positions[v]) > tol) return false;
+  return true;
+}
+
+// The exact plane pieces of a plane region's faces (ascending face ids,
+// pieces by first face), or empty when the region is one plane to CAD
+// precision or does not fall into such pieces. label: scratch, per mesh face,
+// all -1 on entry and on return.
+Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, std::vector<int32_t>& label) {
+  const TypingParams& p = cx.p;
+  const double exact = p.exact_type_tol;
+  const double tol = p.max_dev_factor * exact;
+  // Components over edges whose two faces are coplanar to CAD precision.
+  for (uint32_t f : faces) label[f] = -2;  // in the region, not yet labelled
+  int32_t count = 0;
+  std::vector<uint32_t> stack;
+  for (uint32_t s : faces) {
+    if (label[s] != -2) continue;
+    label[s] = count;
+    stack.assign(1, s);
+    while (!stack.empty()) {
+      const uint32_t f = stack.back();
+      stack.pop_back();
+      cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+        if (label[g] != -2 || !coplanar(cx, f, g, tol)) return;
+        label[g] = count;
+        stack.push_back(g);
+      });
+    }
+    ++count;
+  }
+  Pieces pieces;
+  if (count >= 2) {
+    pieces.resize(size_t(count));
+    for (uint32_t f : faces) pieces[size_t(label[f])].push_back(f);
+  }
+  for (uint32_t f : faces) label[f] = -1;
+  if (pieces.empty()) return {};
+  // Every piece of more than one face lies exactly on its own plane (a
+  // chain of near-coplanar faces is no plane), and at least two do. A lone
+  // face is any plane's: a few (at most tiny_region_faces; a stray triangle
+  // of the surface beside) join the piece beside them that holds their
+  // corners best; many are a gently curved surface whose quads happen to be
+  // flat (a flat B-spline's grid), not planes.
+  std::vector<uint32_t> multi;
+  size_t lone = 0;
+  for (uint32_t i = 0; i < pieces.size(); ++i)
+    if (pieces[i].size() >= 2) multi.push_back(i);
+    else ++lone;
+  if (multi.size() < 2 || lone > p.tiny_region_faces) return {};
+  std::vector<Primitive> plane(pieces.size());
+  for (uint32_t i : multi) {
+    const Sample s = sampleFaces(cx.m, cx.fm, pieces[i]);
+    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, s, Vec3{});
+    if (!fit || !accepts(*fit, exact, p)) return {};
+    plane[i] = fit->prim;
+  }
+  std::vector<int32_t> piece_of;  // per face of the region, by rank
+  auto rank = [&](uint32_t f) { return size_t(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin()); };
+  piece_of.assign(faces.size(), -1);
+  for (uint32_t i = 0; i < pieces.size(); ++i)
+    for (uint32_t f : pieces[i]) piece_of[rank(f)] = int32_t(i);
+  for (uint32_t i = 0; i < pieces.size(); ++i) {
+    if (pieces[i].size() != 1) continue;
+    const uint32_t f = pieces[i][0];
+    int32_t best = -1;
+    double best_dev = 0;
+    cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+      if (!std::binary_search(faces.begin(), faces.end(), g)) return;
+      const int32_t q = piece_of[rank(g)];
+      if (pieces[size_t(q)].size() < 2) return;
+      double dev = 0;
+      for (uint32_t v : cx.m.triangles[f]) dev = std::max(dev, distanceTo(plane[size_t(q)], cx.m.positions[v]));
+      if (best < 0 || dev < best_dev || (dev == best_dev && q < best)) best = q, best_dev = dev;
+    });
+    if (best < 0) return {};  // a lone face among lone faces: no plane pieces
+    piece_of[rank(f)] = best;
+  }
+  Pieces out(pieces.size());
+  for (size_t k = 0; k < faces.size(); ++k) out[size_t(piece_of[k])].push_back(faces[k]);
+  out.erase(std::remove_if(out.begin(), out.end(), [](const std::vector<uint32_t>& v) { return v.empty(); }),
+            out.end());
+  return out;
+}
+
+}  // namespace
+
+void splitPlanes(const Context& cx, State& st) {
+  std::vector<Region>& regions = st.result;
+  std::vector<int32_t> label(cx.m.numFaces(), -1);
+  std::vector<Region> out;
+  bool changed = false;
+  for (Region& r : regions) {
+    if (r.type != SurfaceType::Plane || r.faces.size() < 4) {
+      out.push_back(std::move(r));
+      continue;
+    }
+    Pieces pieces = exactPlanePieces(cx, r.faces, label);
+    if (pieces.size() < 2) {
+      out.push_back(std::move(r));
+      continue;
+    }
+    changed = true;
+    for (std::vector<uint32_t>& piece : pieces) out.push_back(cx.type(piece, r.fit));
+  }
+  if (!changed) {
+    regions = std::move(out);  // the same regions in the same order
+    return;
+  }
+  // Numbered by first face again, as refit.cpp numbers them.
+  std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) { return a.faces[0] < b.faces[0]; });
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].id = uint32_t(i);
+    for (uint32_t f : out[i].faces) st.rof[f] = int32_t(i);
+  }
+  regions = std::move(out);
+}
+
+}  // namespace cadseg::typing
