@@ -29,6 +29,10 @@ std::optional<FitResult> fitCylinder(const std::vector<Vec3>& pts, const std::ve
 std::optional<FitResult> fitCone(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
                                  const Vec3& axis_hint = {}, size_t max_points = 400);
 std::optional<FitResult> fitSphere(const std::vector<Vec3>& pts);
+// Needs normals (one per point). axis_from: an axial primitive (cylinder,
+// cone, torus: its point and axis) whose axis line starts the fit; null:
+// the axis from the normal lines, which a narrow band (a few rows of a
+// roll) leaves too rough.
 std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
                                   const Primitive* axis_from = nullptr);
 

@@ -129,7 +129,9 @@ struct TypingParams {
   // lying on a plane of its own to that precision (neighbours coplanar to
   // max_dev_factor x exact_type_tol), is split into those pieces: planes a
   // tenth of a degree apart pass α_p and the merges' tolerance as one.
-  // Single faces join the piece beside them. Needs exact_type_tol > 0.
+  // At most tiny_region_faces lone faces, each joining the piece beside it
+  // (more: a gently curved surface with flat quads, left whole). Needs
+  // exact_type_tol > 0.
   bool split_planes = true;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than

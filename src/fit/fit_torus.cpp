@@ -107,7 +107,8 @@ bool axisFromNormalLines(const std::vector<V3>& q, const std::vector<Vec3>& norm
 
 }  // namespace
 
-std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, const Primitive* axis_from) {
+std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals,
+                                  const Primitive* axis_from) {
   const size_t n = pts.size();
   if (!normals.empty() && normals.size() != n)
     throw Error("fitTorus: normals must be empty or have one entry per point");
@@ -127,6 +128,7 @@ std::optional<FitResult> fitTorus(const std::vector<Vec3>& pts, const std::vecto
     q[i] = {v.x, v.y, v.z};
   }
 
+  // The axis: the given primitive's axis line, or the normal lines'.
   V3 d, axis_point;
   if (axis_from) {
     const Vec3 ap = (axis_from->point - mean) / scale;

@@ -25,7 +25,8 @@ test::MeshBuilder roof(double kink_deg, int cols) {
     const double a = k * kink_deg * M_PI / 180.0;
     for (int i = 0; i < cols; ++i) {
       const double s0 = double(i) / cols, s1 = double(i + 1) / cols;
-      const Vec3 p0{x0 + s0 * std::cos(a), 0, z0 + s0 * std::sin(a)}, p1{x0 + s1 * std::cos(a), 0, z0 + s1 * std::sin(a)};
+      const Vec3 p0{x0 + s0 * std::cos(a), 0, z0 + s0 * std::sin(a)};
+      const Vec3 p1{x0 + s1 * std::cos(a), 0, z0 + s1 * std::sin(a)};
       for (int j = 0; j < 2; ++j) {
         const double y0 = 0.5 * j, y1 = 0.5 * (j + 1);
         B.quad({p0.x, y0, p0.z}, {p1.x, y0, p1.z}, {p1.x, y1, p1.z}, {p0.x, y1, p0.z}, seg);
