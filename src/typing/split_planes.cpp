@@ -31,15 +31,10 @@ bool coplanar(const Context& cx, uint32_t f, uint32_t g, double tol) {
   return true;
 }
 
-// The exact plane pieces of a plane region's faces (ascending face ids,
-// pieces by first face), or empty when the region is one plane to CAD
-// precision or does not fall into such pieces. label: scratch, per mesh face,
-// all -1 on entry and on return.
-Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, std::vector<int32_t>& label) {
-  const TypingParams& p = cx.p;
-  const double exact = p.exact_type_tol;
-  const double tol = p.max_dev_factor * exact;
-  // Components over edges whose two faces are coplanar to CAD precision.
+// The components of the region's faces over edges whose two faces are
+// coplanar within tol, as lists (ascending, by first face); label[f] is set
+// to the component of each region face.
+Pieces piecesOf(const Context& cx, const std::vector<uint32_t>& faces, std::vector<int32_t>& label, double tol) {
   for (uint32_t f : faces) label[f] = -2;  // in the region, not yet labelled
   int32_t count = 0;
   std::vector<uint32_t> stack;
@@ -58,58 +53,60 @@ Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, s
     }
     ++count;
   }
-  Pieces pieces;
-  if (count >= 2) {
-    pieces.resize(size_t(count));
-    for (uint32_t f : faces) pieces[size_t(label[f])].push_back(f);
-  }
-  for (uint32_t f : faces) label[f] = -1;
-  if (pieces.empty()) return {};
+  Pieces pieces(static_cast<size_t>(count));
+  for (uint32_t f : faces) pieces[size_t(label[f])].push_back(f);
+  return pieces;
+}
+
+// The exact plane pieces of a plane region's faces (ascending face ids,
+// pieces by first face), or empty when the region is one plane to CAD
+// precision or does not fall into such pieces. label: scratch, per mesh face,
+// all -1 on entry and on return; in between, a region face's component.
+Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, std::vector<int32_t>& label) {
+  const TypingParams& p = cx.p;
+  const double exact = p.exact_type_tol;
+  const double tol = p.max_dev_factor * exact;
+  const Pieces pieces = piecesOf(cx, faces, label, tol);
+  auto done = [&](Pieces result) {  // every return: the scratch back to -1
+    for (uint32_t f : faces) label[f] = -1;
+    return result;
+  };
+  if (pieces.size() < 2) return done({});
   // Every piece of more than one face lies exactly on its own plane (a
   // chain of near-coplanar faces is no plane), and at least two do. A lone
   // face is any plane's: a few (at most tiny_region_faces; a stray triangle
   // of the surface beside) join the piece beside them that holds their
   // corners best; many are a gently curved surface whose quads happen to be
   // flat (a flat B-spline's grid), not planes.
-  std::vector<uint32_t> multi;
-  size_t lone = 0;
-  for (uint32_t i = 0; i < pieces.size(); ++i)
-    if (pieces[i].size() >= 2) multi.push_back(i);
-    else ++lone;
-  if (multi.size() < 2 || lone > p.tiny_region_faces) return {};
+  size_t multi = 0, lone = 0;
   std::vector<Primitive> plane(pieces.size());
-  for (uint32_t i : multi) {
-    const Sample s = sampleFaces(cx.m, cx.fm, pieces[i]);
-    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, s, Vec3{});
-    if (!fit || !accepts(*fit, exact, p)) return {};
+  for (const std::vector<uint32_t>& pc : pieces) (pc.size() >= 2 ? multi : lone)++;
+  if (multi < 2 || lone > p.tiny_region_faces) return done({});
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    if (pieces[i].size() < 2) continue;
+    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, sampleFaces(cx.m, cx.fm, pieces[i]), Vec3{});
+    if (!fit || !accepts(*fit, exact, p)) return done({});
     plane[i] = fit->prim;
   }
-  std::vector<int32_t> piece_of;  // per face of the region, by rank
-  auto rank = [&](uint32_t f) { return size_t(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin()); };
-  piece_of.assign(faces.size(), -1);
-  for (uint32_t i = 0; i < pieces.size(); ++i)
-    for (uint32_t f : pieces[i]) piece_of[rank(f)] = int32_t(i);
-  for (uint32_t i = 0; i < pieces.size(); ++i) {
+  for (size_t i = 0; i < pieces.size(); ++i) {
     if (pieces[i].size() != 1) continue;
     const uint32_t f = pieces[i][0];
     int32_t best = -1;
     double best_dev = 0;
     cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
-      if (!std::binary_search(faces.begin(), faces.end(), g)) return;
-      const int32_t q = piece_of[rank(g)];
-      if (pieces[size_t(q)].size() < 2) return;
+      const int32_t q = label[g];  // -1: not in the region
+      if (q < 0 || pieces[size_t(q)].size() < 2) return;
       double dev = 0;
       for (uint32_t v : cx.m.triangles[f]) dev = std::max(dev, distanceTo(plane[size_t(q)], cx.m.positions[v]));
       if (best < 0 || dev < best_dev || (dev == best_dev && q < best)) best = q, best_dev = dev;
     });
-    if (best < 0) return {};  // a lone face among lone faces: no plane pieces
-    piece_of[rank(f)] = best;
+    if (best < 0) return done({});  // a lone face among lone faces: no plane pieces
+    label[f] = best;
   }
   Pieces out(pieces.size());
-  for (size_t k = 0; k < faces.size(); ++k) out[size_t(piece_of[k])].push_back(faces[k]);
-  out.erase(std::remove_if(out.begin(), out.end(), [](const std::vector<uint32_t>& v) { return v.empty(); }),
-            out.end());
-  return out;
+  for (uint32_t f : faces) out[size_t(label[f])].push_back(f);
+  std::erase_if(out, [](const std::vector<uint32_t>& v) { return v.empty(); });
+  return done(std::move(out));
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   bool fitted[5] = {};
   auto fitOnce = [&](SurfaceType t) -> const std::optional<FitResult>& {
     const int i = int(t);
-    if (!fitted[i]) fits[i] = s.pts.size() >= minPoints(t) ? fitType(t, s, t == hint.type ? hint.axis : Vec3{}) : std::nullopt;
+    if (!fitted[i])
+      fits[i] = s.pts.size() >= minPoints(t) ? fitType(t, s, t == hint.type ? hint.axis : Vec3{}) : std::nullopt;
     fitted[i] = true;
     return fits[i];
   };
@@ -41,10 +42,16 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // within the looser tolerance is a freeform face's approximation), and
   // only on a region of at least twice minPoints: a few faces of a
   // B-spline lie on some torus to that precision as well.
-  // A large region's retry runs on a stride subsample (kSub points, as the
-  // exact tier below) and is checked on every vertex.
+  // A large region's curved fits below (this retry, the exact tier) run on a
+  // stride subsample of kSub to 2 x kSub points and are checked on every vertex.
   constexpr size_t kSub = 1024;
   const bool large = s.pts.size() > 2 * kSub;
+  auto strided = [&] {
+    Sample sub;
+    const size_t stride = s.pts.size() / kSub;
+    for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
+    return sub;
+  };
   bool torus_retried = false;
   auto fitOf = [&](SurfaceType t) -> const std::optional<FitResult>& {
     const std::optional<FitResult>& f = fitOnce(t);
@@ -52,12 +59,14 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     torus_retried = true;
     if (s.pts.size() < 2 * minPoints(SurfaceType::Torus)) return f;
     if (const std::optional<FitResult>& cone = fitOnce(SurfaceType::Cone)) {
-      Sample sub;
-      if (large)
-        for (size_t i = 0, stride = s.pts.size() / kSub; i < s.pts.size(); i += stride)
-          sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
-      std::optional<FitResult> alt = fitTorus(large ? sub.pts : s.pts, large ? sub.nrm : s.nrm, &cone->prim);
-      if (alt && large) alt = evaluateFit(alt->prim, s.pts);
+      std::optional<FitResult> alt;
+      if (large) {
+        const Sample sub = strided();
+        alt = fitTorus(sub.pts, sub.nrm, &cone->prim);
+        if (alt) alt = evaluateFit(alt->prim, s.pts);
+      } else {
+        alt = fitTorus(s.pts, s.nrm, &cone->prim);
+      }
       if (alt && p.exact_type_tol > 0 && accepts(*alt, p.exact_type_tol, p)) fits[int(t)] = alt;
     }
     return fits[int(t)];
@@ -77,10 +86,7 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // elsewhere the exact tier costs one pass over the vertices per type.
   const double exact = p.exact_type_tol;
   auto subsampleFit = [&](SurfaceType t) -> std::optional<FitResult> {
-    Sample sub;
-    const size_t stride = s.pts.size() / kSub;
-    for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
-    const auto f = fitType(t, sub, t == hint.type ? hint.axis : Vec3{});
+    const auto f = fitType(t, strided(), t == hint.type ? hint.axis : Vec3{});
     if (!f) return std::nullopt;
     return evaluateFit(f->prim, s.pts);
   };
