@@ -1,7 +1,12 @@
 // Same-surface merging (beyond the paper) over the region adjacency graph:
 // pairs in order of decreasing shared boundary length; the smaller side's
 // vertices are tested against the larger side's primitive; smooth coaxial
-// rows go to the torus-row chains (row_chains.cpp).
+// rows go to the torus-row chains (row_chains.cpp); unions of cylinder or
+// cone pieces that are a torus or sphere to CAD precision take it, and the
+// rounds run again.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "typing/accept.h"
 #include "typing/passes.h"
 #include "typing/sample.h"
@@ -98,8 +103,40 @@ bool mergeRound(const Context& cx, State& st) {
 void buildGraph(const Context& cx, State& st) { st.graph.emplace(cx.m, st.faces, st.typed); }
 
 void mergeSurfaces(const Context& cx, State& st) {
-  bool changed = true;
-  for (uint32_t round = 0; changed && round < cx.p.merge_rounds; ++round) changed = mergeRound(cx, st);
+  auto rounds = [&] {
+    bool changed = true;
+    for (uint32_t round = 0; changed && round < cx.p.merge_rounds; ++round) changed = mergeRound(cx, st);
+  };
+  rounds();
+  if (cx.p.exact_type_tol <= 0) return;
+  // A union of cylinder or cone pieces keeps its largest member's surface
+  // while it grows; where the union is a torus or sphere to CAD precision
+  // (a fine torus's rows, each within the tolerance of a cylinder), it
+  // takes that surface, and the merging runs again: the torus's narrow
+  // pieces that lie on it exactly (each a cylinder of the tube's radius to
+  // CAD precision, never on the rows' approximating cylinder) now join it.
+  // A union whose vertices all lie on its own surface to that precision is
+  // that surface (not retyped: the simplest exact type wins).
+  RegionGraph& g = *st.graph;
+  std::vector<int32_t> roots;
+  for (int32_t r = 0; r < g.size(); ++r)
+    if (g.find(r) == r && g.united[r].size() > 1 &&
+        (g.prim[r].type == SurfaceType::Cylinder || g.prim[r].type == SurfaceType::Cone) &&
+        maxDeviation(cx.m, g.faces[r], g.prim[r], cx.p.exact_type_tol) > cx.p.exact_type_tol)
+      roots.push_back(r);
+  std::vector<Region> refit(roots.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, roots.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t i = range.begin(); i < range.end(); ++i) refit[i] = cx.type(g.faces[roots[i]], g.prim[roots[i]]);
+  });
+  bool retyped = false;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    const Region& t = refit[i];
+    if ((t.type == SurfaceType::Torus || t.type == SurfaceType::Sphere) && t.rms <= cx.p.exact_type_tol) {
+      g.prim[roots[i]] = t.fit;
+      retyped = true;
+    }
+  }
+  if (retyped) rounds();
 }
 
 }  // namespace cadseg::typing

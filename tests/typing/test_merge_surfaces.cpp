@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "cadseg/fit.h"
 #include "cadseg/synth.h"
 #include "mesh_builder.h"
 #include "typing/typing_util.h"
@@ -80,6 +81,50 @@ TEST(TypingMergeSurfaces, ConeRowsJoinTheExactTorusPieceTheyLieOn) {
   ASSERT_EQ(rig.st->size(), 5);
   for (int32_t k = 0; k < rig.st->size(); ++k)  // the piece (face 0's) a torus, the rows cones
     ASSERT_EQ(rig.st->typed[k].type, k == rig.st->rof[0] ? SurfaceType::Torus : SurfaceType::Cone) << k;
+  const std::vector<Region> rs = rig.mergeWith(typing::mergeSurfaces);
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_EQ(rs[0].type, SurfaceType::Torus);
+}
+
+// Two rows of a torus near its outer equator, typed as the cylinder they
+// are within the tolerance (as §4 leaves a fine torus's rows), merge into a
+// union that is the torus to CAD precision; the narrow slice beside them
+// across the tube lies on that torus but not on the rows' cylinder, and
+// joins once the union has taken the torus.
+TEST(TypingMergeSurfaces, SliceJoinsRowsOnceTheirUnionIsTheTorus) {
+  test::MeshBuilder B;
+  const double R = 24, r = 1.5;
+  auto at = [&](double udeg, double vdeg) {
+    const double u = udeg * M_PI / 180, v = vdeg * M_PI / 180, rho = R + r * std::cos(v);
+    return Vec3{rho * std::cos(u), rho * std::sin(u), r * std::sin(v)};
+  };
+  const double band[] = {-3, -1.5, 0, 1.5, 3};
+  const double slice[] = {-90, -60, -30, -3, -1.5, 0, 1.5, 3, 30, 60, 90};
+  std::vector<int32_t> labels;
+  for (int i = 0; i < 36; ++i)
+    for (int j = 0; j < 4; ++j) {
+      B.quad(at(5 * i, band[j]), at(5 * i + 5, band[j]), at(5 * i + 5, band[j + 1]), at(5 * i, band[j + 1]));
+      labels.insert(labels.end(), 2, j < 2 ? 0 : 1);
+    }
+  for (int j = 0; j + 1 < int(std::size(slice)); ++j) {
+    B.quad(at(180, slice[j]), at(181, slice[j]), at(181, slice[j + 1]), at(180, slice[j + 1]));
+    labels.insert(labels.end(), 2, 2);
+  }
+  const Mesh s = normalized(B.mesh);
+  test::PassRig rig(s, labels);
+  rig.typeAll();
+  ASSERT_EQ(rig.st->size(), 3);
+  // The rows as the cylinder about the torus's axis that holds both.
+  std::vector<Vec3> pts;
+  for (size_t f = 0; f < labels.size(); ++f)
+    if (labels[f] < 2)
+      for (uint32_t v : s.triangles[f]) pts.push_back(s.positions[v]);
+  const auto cyl = fitCylinder(pts, {}, Vec3{0, 0, 1});
+  ASSERT_TRUE(cyl);
+  for (int k = 0; k < 2; ++k) {
+    rig.st->typed[k].type = SurfaceType::Cylinder;
+    rig.st->typed[k].fit = cyl->prim;
+  }
   const std::vector<Region> rs = rig.mergeWith(typing::mergeSurfaces);
   ASSERT_EQ(rs.size(), 1u);
   EXPECT_EQ(rs[0].type, SurfaceType::Torus);
