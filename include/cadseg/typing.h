@@ -44,8 +44,12 @@ struct TypingParams {
   bool merge = true;  // false: type only, no merging
   // Same-surface merging repeats over the recomputed region boundaries until
   // a round merges nothing, at most this many rounds (cost bound; 0 = no
-  // same-surface merging, facet chains still run).
-  uint32_t merge_rounds = 4;
+  // same-surface merging, facet chains still run). A pair or torus-row run
+  // that failed is not tried again until one of its regions changes, so a
+  // round costs little more than its boundaries. 16: at ~1M triangles 4
+  // rounds stopped with merges pending (bench/README.md, "A fine torus's
+  // pieces at ~1M"); on the shared data 4 -> 16 changed 7 models, none lower.
+  uint32_t merge_rounds = 16;
   // Chains of smooth coaxial cone neighbours (at least three rows) are tried
   // as one torus or sphere: §4 sees a torus's grid
   // rows as cones (two coaxial circles always lie on a cone, three on a

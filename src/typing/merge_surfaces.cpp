@@ -7,6 +7,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <unordered_map>
+
 #include "typing/accept.h"
 #include "typing/passes.h"
 #include "typing/sample.h"
@@ -63,8 +65,13 @@ bool onSmallerBlend(const Context& cx, RegionGraph& g, int32_t big, int32_t smal
   return maxDeviation(cx.m, g.faces[small], ps, own) <= own;
 }
 
+// Pairs of roots (a, c) whose surface tests failed, with the two roots'
+// versions then: unchanged roots fail again (the tests read only the two
+// roots' faces, areas, boxes and surfaces), so later rounds skip them.
+using FailedPairs = std::unordered_map<uint64_t, uint64_t>;
+
 // One round over the current boundaries; returns whether anything merged.
-bool mergeRound(const Context& cx, State& st) {
+bool mergeRound(const Context& cx, State& st, FailedPairs& failed, RowMemo& memo) {
   const TypingParams& p = cx.p;
   RegionGraph& g = *st.graph;
   const std::vector<Boundary> pairs = g.boundaries(cx.adj, cx.fm, st.rof, st.body);
@@ -75,15 +82,21 @@ bool mergeRound(const Context& cx, State& st) {
     const int32_t a = g.find(bd.a), c = g.find(bd.c);
     if (a == c) continue;
     const int32_t big = g.area[a] >= g.area[c] ? a : c, small = big == a ? c : a;
-    if (onLargerSurface(cx, g, big, small)) {
-      g.unite(small, big);
-      changed = true;
-      continue;
-    }
-    if (onSmallerBlend(cx, g, big, small)) {
-      g.unite(big, small);  // the root keeps the smaller side's surface
-      changed = true;
-      continue;
+    const uint64_t key = uint64_t(uint32_t(a)) << 32 | uint32_t(c);
+    const uint64_t ver = uint64_t(g.version[a]) << 32 | g.version[c];
+    const auto seen = failed.find(key);
+    if (seen == failed.end() || seen->second != ver) {
+      if (onLargerSurface(cx, g, big, small)) {
+        g.unite(small, big);
+        changed = true;
+        continue;
+      }
+      if (onSmallerBlend(cx, g, big, small)) {
+        g.unite(big, small);  // the root keeps the smaller side's surface
+        changed = true;
+        continue;
+      }
+      failed[key] = ver;
     }
     // Rows of a torus found as cones: their shared boundary must turn less
     // than an exporter's facets do (a torus's rows are one chord angle
@@ -93,7 +106,7 @@ bool mergeRound(const Context& cx, State& st) {
     const Primitive& ps = g.prim[small];
     if (p.merge_coaxial_rows && rowLike(pb) && rowLike(ps) && coaxial(pb, ps, p) &&
         bd.turn * 180.0 / M_PI <= p.row_turn_deg)
-      if (mergeRowChain(cx, g, big, small, row_nbr)) changed = true;
+      if (mergeRowChain(cx, g, big, small, row_nbr, memo)) changed = true;
   }
   return changed;
 }
@@ -103,9 +116,12 @@ bool mergeRound(const Context& cx, State& st) {
 void buildGraph(const Context& cx, State& st) { st.graph.emplace(cx.m, st.faces, st.typed); }
 
 void mergeSurfaces(const Context& cx, State& st) {
+  FailedPairs failed;
+  RowMemo memo;
   auto rounds = [&] {
     bool changed = true;
-    for (uint32_t round = 0; changed && round < cx.p.merge_rounds; ++round) changed = mergeRound(cx, st);
+    for (uint32_t round = 0; changed && round < cx.p.merge_rounds; ++round)
+      changed = mergeRound(cx, st, failed, memo);
   };
   rounds();
   if (cx.p.exact_type_tol <= 0) return;
@@ -133,6 +149,7 @@ void mergeSurfaces(const Context& cx, State& st) {
     const Region& t = refit[i];
     if ((t.type == SurfaceType::Torus || t.type == SurfaceType::Sphere) && t.rms <= cx.p.exact_type_tol) {
       g.prim[roots[i]] = t.fit;
+      ++g.version[size_t(roots[i])];
       retyped = true;
     }
   }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "cadseg/adjacency.h"
@@ -87,6 +88,13 @@ struct RowNeighbours {
 };
 // row_chains.cpp: the smooth coaxial row pairs among the boundaries.
 RowNeighbours rowNeighbours(const Context& cx, const RegionGraph& g, const std::vector<Boundary>& pairs);
-bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr);
+// The runs whose union typeFaces did not find a torus or sphere to CAD
+// precision, each as its hint's root and its roots with their versions
+// (RegionGraph::version): the same run fails again, so later rounds skip it.
+struct RowMemo {
+  std::set<std::vector<uint64_t>> failed;
+};
+bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr,
+                   RowMemo& memo);
 
 }  // namespace cadseg::typing

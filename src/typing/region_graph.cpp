@@ -16,6 +16,7 @@ RegionGraph::RegionGraph(const Mesh& m, const std::vector<std::vector<uint32_t>>
       hi(fs.size(), Vec3{-1e300, -1e300, -1e300}),
       prim(fs.size()),
       united(fs.size()),
+      version(fs.size(), 0),
       uf_(fs.size()) {
   for (size_t r = 0; r < fs.size(); ++r) {
     area[r] = typed[r].area;
@@ -32,6 +33,7 @@ RegionGraph::RegionGraph(const Mesh& m, const std::vector<std::vector<uint32_t>>
 
 void RegionGraph::unite(int32_t small, int32_t big) {
   uf_.link(uint32_t(small), uint32_t(big));
+  ++version[big];
   united[big].insert(united[big].end(), united[small].begin(), united[small].end());
   std::vector<int32_t>().swap(united[small]);
   area[big] += area[small];

@@ -43,6 +43,10 @@ struct RegionGraph {
   std::vector<Vec3> lo, hi;
   std::vector<Primitive> prim;  // that of its largest member, or the union's refit
   std::vector<std::vector<int32_t>> united;
+  // Per root: bumped each time it grows (unite) and, by whoever changes a
+  // root's prim alone, then: a pair's merge test on two unchanged roots
+  // gives the answer it gave before.
+  std::vector<uint32_t> version;
 
  private:
   UnionFind uf_;

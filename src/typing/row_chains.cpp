@@ -95,7 +95,8 @@ std::vector<Group> walkChain(const Context& cx, RegionGraph& g, int32_t big, int
 
 }  // namespace
 
-bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr) {
+bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small, const RowNeighbours& nbr,
+                   RowMemo& memo) {
   const TypingParams& p = cx.p;
   size_t ib = 0;
   const std::vector<Group> chain = walkChain(cx, g, big, small, nbr, ib);
@@ -115,14 +116,25 @@ bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small
       for (int32_t r : chain[k]) nfaces += g.faces[r].size();
     }
     if (nrows < 3 || nfaces > p.row_max_faces) continue;
+    const int32_t hint = g.prim[big].type == SurfaceType::Torus ? big : small;
+    auto tag = [&](int32_t r) { return uint64_t(uint32_t(r)) << 32 | g.version[size_t(r)]; };
+    std::vector<uint64_t> key{tag(hint)};
+    for (size_t k = i; k <= j; ++k) {
+      for (int32_t r : chain[k]) key.push_back(tag(r));
+      key.push_back(UINT64_MAX);  // ends a row
+    }
+    if (memo.failed.count(key)) continue;
     std::vector<uint32_t> uf;
     for (size_t k = i; k <= j; ++k)
       for (int32_t r : chain[k]) uf.insert(uf.end(), g.faces[r].begin(), g.faces[r].end());
-    const Region u = cx.type(uf, g.prim[big].type == SurfaceType::Torus ? g.prim[big] : g.prim[small]);
-    if (u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) continue;
+    const Region u = cx.type(uf, g.prim[hint]);
     // Exact: a tessellated torus's vertices lie on it to float noise; a
     // true cone row tangent to a torus fillet only comes close.
-    if (!(u.rms <= exactTolerance(p, sampleFaces(cx.m, cx.fm, uf).size))) continue;
+    if ((u.type != SurfaceType::Torus && u.type != SurfaceType::Sphere) ||
+        !(u.rms <= exactTolerance(p, sampleFaces(cx.m, cx.fm, uf).size))) {
+      memo.failed.insert(std::move(key));
+      continue;
+    }
     int32_t root = chain[i][0];
     for (size_t k = i; k <= j; ++k)
       for (int32_t r : chain[k])
@@ -131,6 +143,7 @@ bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small
       for (int32_t r : chain[k])
         if (r != root) g.unite(r, root);
     g.prim[root] = u.fit;
+    ++g.version[size_t(root)];
     return true;
   }
   return false;

@@ -166,8 +166,9 @@ TEST(BrepBuild, MismatchedSegmentationIsAnError) {
   EXPECT_THROW(buildBrep(fx.mesh, seg), Error);
 }
 
-// synth/s44 segmented without typing.absorb_tiny (its tiny regions are
-// those that made the case): boundary vertices of a few regions project
+// synth/s44 segmented without typing.absorb_tiny and with 4 merge rounds
+// (the defaults when the case was found; its tiny regions are those that
+// made it, and 16 rounds merge them): boundary vertices of a few regions project
 // onto one point, so a chain has a zero-length segment with no edge. Such a
 // face is faceted with that reason (it crashed OCCT's wire builder before),
 // and the B-rep stays a valid solid.
@@ -175,6 +176,7 @@ TEST(BrepBuild, DegenerateBoundaryEdgeFacetsTheFaceInsteadOfCrashing) {
   if (!test::haveData()) GTEST_SKIP() << "no shared data";
   PipelineParams p;
   p.typing.absorb_tiny = false;
+  p.typing.merge_rounds = 4;
   const BrepResult r = buildShared("synth/s44.stl", p);
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.solids, 1u);
