@@ -34,7 +34,7 @@ void chainFacets(const Context& cx, State& st) {
       if (g.area[r] > g.area[root]) root = r;
     for (int32_t r : members)
       if (r != root) g.unite(r, root);
-    g.prim[root] = Primitive{};  // freeform until refitted
+    g.setPrim(root, Primitive{});  // freeform until refitted
   }
 }
 

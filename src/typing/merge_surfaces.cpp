@@ -148,8 +148,7 @@ void mergeSurfaces(const Context& cx, State& st) {
   for (size_t i = 0; i < roots.size(); ++i) {
     const Region& t = refit[i];
     if ((t.type == SurfaceType::Torus || t.type == SurfaceType::Sphere) && t.rms <= cx.p.exact_type_tol) {
-      g.prim[roots[i]] = t.fit;
-      ++g.version[size_t(roots[i])];
+      g.setPrim(roots[i], t.fit);
       retyped = true;
     }
   }

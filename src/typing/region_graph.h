@@ -30,6 +30,11 @@ struct RegionGraph {
   int32_t find(int32_t r) { return int32_t(uf_.find(uint32_t(r))); }
   // Root small joins root big, which stays the root (keeps its primitive).
   void unite(int32_t small, int32_t big);
+  // Root r takes surface q (a union's refit); bumps its version.
+  void setPrim(int32_t r, const Primitive& q) {
+    prim[r] = q;
+    ++version[r];
+  }
   // Diagonal of root r's vertex bounding box.
   double size(int32_t r) const { return norm(hi[r] - lo[r]); }
   // Boundaries between distinct roots within one body (body: per face),
@@ -41,11 +46,11 @@ struct RegionGraph {
   std::vector<std::vector<uint32_t>> faces;
   std::vector<double> area;
   std::vector<Vec3> lo, hi;
-  std::vector<Primitive> prim;  // that of its largest member, or the union's refit
+  std::vector<Primitive> prim;  // that of its largest member, or the union's refit (setPrim)
   std::vector<std::vector<int32_t>> united;
-  // Per root: bumped each time it grows (unite) and, by whoever changes a
-  // root's prim alone, then: a pair's merge test on two unchanged roots
-  // gives the answer it gave before.
+  // Per root: bumped each time it grows (unite) or takes a surface
+  // (setPrim): a pair's merge test on two unchanged roots gives the answer
+  // it gave before.
   std::vector<uint32_t> version;
 
  private:

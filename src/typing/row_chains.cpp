@@ -142,8 +142,7 @@ bool mergeRowChain(const Context& cx, RegionGraph& g, int32_t big, int32_t small
     for (size_t k = i; k <= j; ++k)
       for (int32_t r : chain[k])
         if (r != root) g.unite(r, root);
-    g.prim[root] = u.fit;
-    ++g.version[size_t(root)];
+    g.setPrim(root, u.fit);
     return true;
   }
   return false;
