@@ -294,6 +294,8 @@ void typingParams(List& l) {
   l.count(F(typing, facet_max_faces), {}, 0, kCount, "faces", "typing: a plane region of at most this many faces counts as a facet");
   l.deg(F(typing, facet_turn_deg), {},
         "typing: facets chain across boundaries turning less than this (the paper's alpha_angle)");
+  l.real(F(typing, facet_strip_area_ratio), {}, {}, 1, 1e9, {},
+         "typing: a narrow inexact plane strip chains with a neighbour of at most this many times the smaller's area");
   l.deg(F(typing, max_facet_span_deg), "--max-facet-span",
         "typing: a cylinder/cone facet spans at most this angle around the axis", 360);
   l.deg(F(typing, curved_normal_deg), "--curved-normal-deg",

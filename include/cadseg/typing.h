@@ -141,9 +141,19 @@ struct TypingParams {
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar
   // quads of a coarsely tessellated smooth surface (0 disables).
+  // A larger plane region is a facet too when it is a narrow strip (every
+  // face has a vertex on its rim: at most two rows wide) whose vertices are off its plane by more than CAD
+  // precision (exact_type_tol > 0; exactTolerance): a fine tessellation's
+  // chord pieces of a narrow curved band (a chamfer cone six rows wide at
+  // 0.019 rad) pass §4's coplanar tests a few columns at a time. Such a
+  // strip chains only across a turn of at most twice its own normals'
+  // spread (an arc's chord pieces turn by about their span) and with a
+  // neighbour of at most facet_strip_area_ratio times the smaller's area
+  // (exporters cut an arc into equal strips; a tangent plane is wider).
   uint32_t facet_chain_min = 3;
   uint32_t facet_max_faces = 2;
   double facet_turn_deg = 20.0;
+  double facet_strip_area_ratio = 4.0;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
   // flat (a chord plane), not part of the curved surface.
