@@ -287,8 +287,11 @@ void typingParams(List& l) {
             "typing: after the merging, tiny freeform, sphere, torus and one-face plane regions join the larger "
             "freeform region beside them");
   l.boolean(F(typing, split_planes), {},
-            "typing: last, a plane region that falls into pieces each exactly planar (exact_type_tol) but is not "
+            "typing: near last, a plane region that falls into pieces each exactly planar (exact_type_tol) but is not "
             "one exact plane is split into them (planes a fraction of a degree apart)");
+  l.boolean(F(typing, claim_exact), {},
+            "typing: last, a region exact to CAD precision takes the faces of inexact neighbours that lie on its "
+            "surface (a hole's rim left in a loosely fitted neighbour at high density)");
   l.count(F(typing, facet_chain_min), "--facet-chain-min", 0, kCount, "regions",
           "typing: chains of at least this many tiny smooth-joined planes become one blend region (0 = off)");
   l.count(F(typing, facet_max_faces), {}, 0, kCount, "faces", "typing: a plane region of at most this many faces counts as a facet");

@@ -137,6 +137,20 @@ struct TypingParams {
   // (more: a gently curved surface with flat quads, left whole). Needs
   // exact_type_tol > 0.
   bool split_planes = true;
+  // Last: a final region whose surface fits it to CAD precision (RMS at most
+  // exact_type_tol, every vertex within max_dev_factor x that; more than
+  // tiny_region_faces faces; a curved surface determined by its vertices:
+  // minPoints deep inside, or twice minPoints in all, or corners covering a
+  // quarter turn around a cylinder's or cone's axis) takes, breadth first
+  // from its faces, the faces of inexact neighbours in its body whose
+  // corners lie that close to its surface, whose normals agree with it
+  // (curved_normal_deg; plane_normal_deg for a plane) and whose centroids
+  // sag at most twice as deep as its own faces' (a chord flat's corners lie
+  // on the cylinder it cuts): at high densities a neighbour fitted only
+  // within fit_rel_tol keeps a rim of an exact surface. The exact region
+  // keeps its surface; the others that lost faces are refitted. Needs merge
+  // and exact_type_tol > 0.
+  bool claim_exact = true;
   // Chains of at least facet_chain_min plane regions of at most
   // facet_max_faces faces, joined across boundaries turning less than
   // facet_turn_deg (the paper's α_angle), are one blend region: the planar

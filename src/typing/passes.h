@@ -69,10 +69,15 @@ void chainFacets(const Context& cx, State& st);
 void absorbTiny(const Context& cx, State& st);
 // refit.cpp: merged roots refitted, regions numbered by first face.
 void refitAndRenumber(const Context& cx, State& st);
+// refit.cpp: final regions (none empty) sorted and numbered by first face, rof relabelled.
+void renumberByFirstFace(std::vector<Region>& regions, std::vector<int32_t>& rof);
 
 // split_planes.cpp: final plane regions that faces of several planes, each
 // exact to CAD precision, make up are split into those planes.
 void splitPlanes(const Context& cx, State& st);
+// claim_exact.cpp: final regions exact to CAD precision take the faces of
+// inexact neighbours that lie on their surface; renumbers by first face.
+void claimExact(const Context& cx, State& st);
 // Pieces of one region for the passes above (global face ids, ascending).
 using Pieces = std::vector<std::vector<uint32_t>>;
 // blends.cpp: the grown spheres and tori of one freeform region, then the

@@ -3,10 +3,21 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "typing/passes.h"
 #include "typing/sample.h"
 
 namespace cadseg::typing {
+
+void renumberByFirstFace(std::vector<Region>& regions, std::vector<int32_t>& rof) {
+  std::stable_sort(regions.begin(), regions.end(),
+                   [](const Region& a, const Region& b) { return a.faces[0] < b.faces[0]; });
+  for (size_t i = 0; i < regions.size(); ++i) {
+    regions[i].id = uint32_t(i);
+    for (uint32_t f : regions[i].faces) rof[f] = int32_t(i);
+  }
+}
 
 void refitAndRenumber(const Context& cx, State& st) {
   RegionGraph& g = *st.graph;

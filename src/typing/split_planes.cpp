@@ -133,13 +133,8 @@ void splitPlanes(const Context& cx, State& st) {
     regions = std::move(out);  // the same regions in the same order
     return;
   }
-  // Numbered by first face again, as refit.cpp numbers them.
-  std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) { return a.faces[0] < b.faces[0]; });
-  for (size_t i = 0; i < out.size(); ++i) {
-    out[i].id = uint32_t(i);
-    for (uint32_t f : out[i].faces) st.rof[f] = int32_t(i);
-  }
   regions = std::move(out);
+  renumberByFirstFace(regions, st.rof);
 }
 
 }  // namespace cadseg::typing

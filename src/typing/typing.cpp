@@ -47,6 +47,8 @@ void typeAndMergeRegions(const Mesh& m, const Adjacency& adj, const FaceMetrics&
       {"refit", true, refitAndRenumber},
       // Plane regions that are near-coplanar planes, to CAD precision, split into them (split_planes.cpp).
       {"split_planes", p.split_planes && p.exact_type_tol > 0, splitPlanes},
+      // Faces of inexact regions on an exact neighbour's surface join it (claim_exact.cpp).
+      {"claim_exact", p.merge && p.claim_exact && p.exact_type_tol > 0, claimExact},
   };
   // Progress (and a cancel check) between passes: the share is the passes done.
   const size_t n = std::size(passes);

@@ -166,9 +166,9 @@ TEST(BrepBuild, MismatchedSegmentationIsAnError) {
   EXPECT_THROW(buildBrep(fx.mesh, seg), Error);
 }
 
-// synth/s44 segmented without typing.absorb_tiny and with 4 merge rounds
-// (the defaults when the case was found; its tiny regions are those that
-// made it, and 16 rounds merge them): boundary vertices of a few regions project
+// synth/s44 segmented without typing.absorb_tiny and claim_exact and with 4
+// merge rounds (the defaults when the case was found; its tiny regions are
+// those that made it, and 16 rounds or the claims merge them): boundary vertices of a few regions project
 // onto one point, so a chain has a zero-length segment with no edge. Such a
 // face is faceted with that reason (it crashed OCCT's wire builder before),
 // and the B-rep stays a valid solid.
@@ -177,6 +177,7 @@ TEST(BrepBuild, DegenerateBoundaryEdgeFacetsTheFaceInsteadOfCrashing) {
   PipelineParams p;
   p.typing.absorb_tiny = false;
   p.typing.merge_rounds = 4;
+  p.typing.claim_exact = false;
   const BrepResult r = buildShared("synth/s44.stl", p);
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.solids, 1u);
@@ -237,9 +238,13 @@ TEST(BrepBuild, RoundTripFindsPeriodicFacesAPeriodAway) {
 // synth/s24: a fillet torus's face checked valid but bounded the band beside
 // its region (469.5 against the triangles' 346.7), so the solid's volume
 // was 1.3% off its source. The face's area now has to match its triangles'.
+// Without typing.claim_exact, the default when the case was found: with it
+// the case no longer arises on s24.
 TEST(BrepBuild, AFaceBoundingAnotherPartOfItsSurfaceFails) {
   if (!test::haveData()) GTEST_SKIP() << "no shared data";
-  const BrepResult r = buildShared("synth/s24.stl");
+  PipelineParams p;
+  p.typing.claim_exact = false;
+  const BrepResult r = buildShared("synth/s24.stl", p);
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.solids, 1u);
   EXPECT_GE(warningsWith(r, "bounds another part of its surface"), 1u);

@@ -197,12 +197,12 @@ TEST(Typing, PassTimesListThePassesInOrder) {
   }
   EXPECT_EQ(names, (std::vector<std::string>{"bodies", "type", "resegment", "blends", "tiny", "graph",
                                              "merge_surfaces", "facet_chains", "absorb_tiny", "refit",
-                                             "split_planes"}));
+                                             "split_planes", "claim_exact"}));
   TypingParams p;
   p.merge = false;
   times.clear();
   rof.assign(s.numFaces(), 0);
   regions.assign(1, Region{});
   test::runTyping(s, adj, rof, regions, p, &times);
-  EXPECT_EQ(times.size(), 7u);  // no tiny, merge_surfaces, facet_chains, absorb_tiny
+  EXPECT_EQ(times.size(), 7u);  // no tiny, merge_surfaces, facet_chains, absorb_tiny, claim_exact
 }
