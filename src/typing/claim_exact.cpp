@@ -40,15 +40,15 @@ double angularCover(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
 }
 
 // Region r is its surface to CAD precision: a fitted type with more than
-// tiny_region_faces faces whose vertices determine it, and every vertex
-// within max_dev_factor x exact_type_tol of it. Determined: a plane; a
+// tiny_region_faces faces whose vertices determine it, RMS at most
+// exact_type_tol and every vertex within lim of it. Determined: a plane; a
 // curved type with the vertices deep inside that typeFaces asks for, or
 // twice its minPoints vertices in all (a ring of one row: its two circles
 // fix a sphere or cone), or a cylinder or cone whose corners cover a
 // quarter turn around its axis (a hole's arc meshed as one row). A short
 // band's few vertices on two short arcs lie on many surfaces (a piece of a
 // fine chamfer cone fits a wrong cylinder to CAD precision).
-bool exactRegion(const Context& cx, const Region& r) {
+bool exactRegion(const Context& cx, const Region& r, double lim) {
   const TypingParams& p = cx.p;
   if (r.type == SurfaceType::Freeform || r.faces.size() <= p.tiny_region_faces || !(r.rms <= p.exact_type_tol))
     return false;
@@ -57,7 +57,6 @@ bool exactRegion(const Context& cx, const Region& r) {
     const bool many = sampleFaces(cx.m, cx.fm, r.faces).pts.size() >= 2 * minPoints(r.type);
     if (!many && !(axial && angularCover(cx.m, r.faces, r.fit) >= M_PI / 2)) return false;
   }
-  const double lim = p.max_dev_factor * p.exact_type_tol;
   return maxDeviation(cx.m, r.faces, r.fit, lim) <= lim;
 }
 
@@ -67,11 +66,11 @@ void claimExact(const Context& cx, State& st) {
   const TypingParams& p = cx.p;
   std::vector<Region>& regions = st.result;
   const size_t n = regions.size();
+  const double lim = p.max_dev_factor * p.exact_type_tol;  // largest vertex distance, as accepts() allows
   std::vector<uint8_t> exact(n, 0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t i = range.begin(); i < range.end(); ++i) exact[i] = exactRegion(cx, regions[i]);
+    for (size_t i = range.begin(); i < range.end(); ++i) exact[i] = exactRegion(cx, regions[i], lim);
   });
-  const double lim = p.max_dev_factor * p.exact_type_tol;
   // sag: the largest distance of one of the region's own face centroids from
   // its surface (its chords' sagitta).
   auto onSurface = [&](uint32_t f, const Primitive& q, double sag) {
@@ -117,8 +116,8 @@ void claimExact(const Context& cx, State& st) {
   // An exact region keeps its surface (the faces it took lie on it: its RMS
   // is recomputed); the others that lost faces are refitted (in parallel;
   // each its own), the surface they had as hint; one that no longer fits
-  // any keeps its surface, as refit.cpp keeps a union's; a region left
-  // without faces is gone.
+  // any keeps its surface (typeKeepingSurface, as refit.cpp keeps a
+  // union's); a region left without faces is gone.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t i = range.begin(); i < range.end(); ++i) {
       if (!touched[i] || faces[i].empty()) continue;
@@ -129,13 +128,7 @@ void claimExact(const Context& cx, State& st) {
         regions[i].rms = evaluateFit(regions[i].fit, s.pts).rms;
         continue;
       }
-      const Primitive before = regions[i].fit;
-      regions[i] = cx.type(faces[i], before);
-      if (regions[i].type == SurfaceType::Freeform && before.type != SurfaceType::Freeform) {
-        regions[i].type = before.type;
-        regions[i].fit = before;
-        regions[i].rms = evaluateFit(before, sampleFaces(cx.m, cx.fm, faces[i]).pts).rms;
-      }
+      regions[i] = typeKeepingSurface(cx, faces[i], regions[i].fit);
     }
   });
   std::vector<Region> out;

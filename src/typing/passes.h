@@ -69,6 +69,9 @@ void chainFacets(const Context& cx, State& st);
 void absorbTiny(const Context& cx, State& st);
 // refit.cpp: merged roots refitted, regions numbered by first face.
 void refitAndRenumber(const Context& cx, State& st);
+// refit.cpp: the faces typed with surface as hint; where nothing fits, they
+// keep surface (its RMS on them) unless it is freeform.
+Region typeKeepingSurface(const Context& cx, const std::vector<uint32_t>& faces, const Primitive& surface);
 // refit.cpp: final regions (none empty) sorted and numbered by first face, rof relabelled.
 void renumberByFirstFace(std::vector<Region>& regions, std::vector<int32_t>& rof);
 

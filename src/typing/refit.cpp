@@ -19,6 +19,16 @@ void renumberByFirstFace(std::vector<Region>& regions, std::vector<int32_t>& rof
   }
 }
 
+Region typeKeepingSurface(const Context& cx, const std::vector<uint32_t>& faces, const Primitive& surface) {
+  Region o = cx.type(faces, surface);
+  if (o.type == SurfaceType::Freeform && surface.type != SurfaceType::Freeform) {
+    o.type = surface.type;
+    o.fit = surface;
+    o.rms = evaluateFit(surface, sampleFaces(cx.m, cx.fm, faces).pts).rms;
+  }
+  return o;
+}
+
 void refitAndRenumber(const Context& cx, State& st) {
   RegionGraph& g = *st.graph;
   const size_t nf = cx.m.numFaces();
@@ -66,14 +76,9 @@ void refitAndRenumber(const Context& cx, State& st) {
         fs.reserve(all.size());
         for (uint32_t f : all)
           if (!absorbed(st.rof[f])) fs.push_back(f);
-        o = cx.type(fs, pr);
         // Absorbed fragments may spoil the union's fit: the surface is still
         // the one the largest member defined.
-        if (o.type == SurfaceType::Freeform && pr.type != SurfaceType::Freeform) {
-          o.type = pr.type;
-          o.fit = pr;
-          o.rms = evaluateFit(pr, sampleFaces(cx.m, cx.fm, fs).pts).rms;
-        }
+        o = typeKeepingSurface(cx, fs, pr);
         o.faces = std::move(all);
         o.area += extra;
       }
