@@ -54,7 +54,8 @@ void chainFacets(const Context& cx, State& st) {
       if (maxDeviation(cx.m, g.faces[r], g.prim[r], exact) <= exact) continue;
       is_facet[r] = 2;
       double min_cos = 1;
-      for (uint32_t f : g.faces[r]) min_cos = std::min(min_cos, std::abs(dot(cx.fm.normal[f], g.prim[r].axis)));
+      for (uint32_t f : g.faces[r])  // a zero-area face has no normal (planeNormalsAgree skips it too)
+        if (cx.fm.area[f] > 0) min_cos = std::min(min_cos, std::abs(dot(cx.fm.normal[f], g.prim[r].axis)));
       spread[r] = 2 * std::acos(std::min(1.0, min_cos));
     }
   }
