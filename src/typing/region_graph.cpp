@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <tuple>
 
 namespace cadseg::typing {
@@ -45,32 +44,51 @@ void RegionGraph::unite(int32_t small, int32_t big) {
 
 std::vector<Boundary> RegionGraph::boundaries(const Adjacency& adj, const FaceMetrics& fm,
                                               const std::vector<int32_t>& rof, const std::vector<int32_t>& body) {
-  // Per pair: shared length and the length-weighted sum of the dihedral
-  // angles (radians) across it.
-  std::map<std::pair<int32_t, int32_t>, std::pair<double, double>> len;
-  for (uint32_t e = 0; e < adj.numEdges(); ++e) {
-    const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
-    if (k < 2) continue;
-    const uint32_t h0 = adj.edge_he[b];
-    const double l = std::sqrt(fm.edge2(h0 / 3, h0 % 3));
-    for (uint32_t i = 0; i < k; ++i)
-      for (uint32_t j = i + 1; j < k; ++j) {
-        const uint32_t fa = adj.edge_he[b + i] / 3, fc = adj.edge_he[b + j] / 3;
-        if (body[fa] != body[fc]) continue;  // touching bodies never merge
-        int32_t a = rof[fa], c = rof[fc];
-        if (a < 0 || c < 0) continue;
-        a = find(a);
-        c = find(c);
-        if (a == c) continue;
-        auto& [sl, sa] = len[{std::min(a, c), std::max(a, c)}];
-        sl += l;
-        const double cs = dot(fm.normal[fa], fm.normal[fc]);
-        sa += l * std::acos(std::clamp(cs, -1.0, 1.0));
-      }
+  // The seams, once: the faces' regions do not change while the graph
+  // lives, only their roots (a pass over every edge per merge round was
+  // most of the merging's time at 1M triangles).
+  if (!have_seams_) {
+    for (uint32_t e = 0; e < adj.numEdges(); ++e) {
+      const uint32_t b = adj.edge_offsets[e], k = adj.valence(e);
+      if (k < 2) continue;
+      const uint32_t h0 = adj.edge_he[b];
+      for (uint32_t i = 0; i < k; ++i)
+        for (uint32_t j = i + 1; j < k; ++j) {
+          const uint32_t fa = adj.edge_he[b + i] / 3, fc = adj.edge_he[b + j] / 3;
+          if (body[fa] != body[fc]) continue;  // touching bodies never merge
+          const int32_t a = rof[fa], c = rof[fc];
+          if (a < 0 || c < 0 || a == c) continue;
+          const double cs = dot(fm.normal[fa], fm.normal[fc]);
+          seams_.push_back({a, c, std::sqrt(fm.edge2(h0 / 3, h0 % 3)), std::acos(std::clamp(cs, -1.0, 1.0))});
+        }
+    }
+    have_seams_ = true;
   }
+  // Per pair of roots: shared length and the length-weighted sum of the
+  // dihedral angles across it, summed in edge order (a stable sort by pair).
+  struct Item {
+    uint64_t key;
+    uint32_t seam;
+  };
+  std::vector<Item> items;
+  items.reserve(seams_.size());
+  for (uint32_t i = 0; i < seams_.size(); ++i) {
+    const int32_t a = find(seams_[i].a), c = find(seams_[i].c);
+    if (a == c) continue;
+    items.push_back({uint64_t(uint32_t(std::min(a, c))) << 32 | uint32_t(std::max(a, c)), i});
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.key < y.key; });
   std::vector<Boundary> out;
-  out.reserve(len.size());
-  for (auto& [k, la] : len) out.push_back({-la.first, k.first, k.second, la.first > 0 ? la.second / la.first : 0.0});
+  for (size_t i = 0; i < items.size();) {
+    double sl = 0, sa = 0;
+    const uint64_t key = items[i].key;
+    for (; i < items.size() && items[i].key == key; ++i) {
+      const Seam& sm = seams_[items[i].seam];
+      sl += sm.len;
+      sa += sm.len * sm.angle;
+    }
+    out.push_back({-sl, int32_t(key >> 32), int32_t(key & 0xffffffffu), sl > 0 ? sa / sl : 0.0});
+  }
   std::sort(out.begin(), out.end(), [](const Boundary& x, const Boundary& y) {
     return std::tie(x.neg_len, x.a, x.c, x.turn) < std::tie(y.neg_len, y.a, y.c, y.turn);
   });

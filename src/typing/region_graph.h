@@ -38,7 +38,9 @@ struct RegionGraph {
   // Diagonal of root r's vertex bounding box.
   double size(int32_t r) const { return norm(hi[r] - lo[r]); }
   // Boundaries between distinct roots within one body (body: per face),
-  // longest first, then by (a, c). Recomputed from the face labels (rof).
+  // longest first, then by (a, c). Precondition: rof (the face labels) and
+  // body are those of every earlier call: the edges between two regions
+  // are listed once, at the first call, and each call sums them by root.
   std::vector<Boundary> boundaries(const Adjacency& adj, const FaceMetrics& fm,
                                    const std::vector<int32_t>& rof, const std::vector<int32_t>& body);
 
@@ -54,6 +56,14 @@ struct RegionGraph {
   std::vector<uint32_t> version;
 
  private:
+  // An edge (pair of faces on it) between two regions of one body: the
+  // regions, its length, its dihedral angle (radians). In edge order.
+  struct Seam {
+    int32_t a, c;
+    double len, angle;
+  };
+  std::vector<Seam> seams_;
+  bool have_seams_ = false;
   UnionFind uf_;
 };
 
