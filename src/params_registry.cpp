@@ -226,6 +226,8 @@ void denseParams(List& l) {
             "cadseg §5.1: evaluate H slightly above the centroid (removes the faceting bias)");
   l.real(F(curvature, max_lift), {}, {}, 0, 0.999999, "r",
          "cadseg §5.1: the largest centroid lift, as a share of the sphere radius r (below 1)");
+  l.real(F(curvature, linear_lift), {}, {}, 0, 0.999999, "r",
+         "cadseg §5.1: centroid lifts up to this share of r are taken to first order (0 = a second pass for each)");
   l.count(F(curvature, max_ball_faces), {}, 0, kCount, "faces",
           "cadseg §5.1: more triangles than this in a face's sphere shrink its r by sqrt 2 steps (0 = no cap)");
   l.count(F(meanshift, max_seeds), {}, 1, kCount, "seeds",

@@ -31,12 +31,18 @@ struct CurvatureParams {
   // Beyond the paper (Exact only; see src/dense/curvature.cpp): the faceted
   // mesh puts a face's centroid below the mesh's mean surface, which biases
   // H low (−5.6 % on a sphere at β_r = 1.25, edge 0.1 R); lift_centroid
-  // evaluates a second time at the centroid lifted by ⅛ H₀ · mean |v_i − P|².
+  // evaluates at the centroid lifted by ⅛ H₀ · mean |v_i − P|² (to first
+  // order for small lifts: linear_lift below).
   bool lift_centroid = true;
   // Largest lift |δ|, as a fraction of r (keeps faces on a crease, where
   // H₀ is large, from being evaluated far off the surface). Unitless,
   // default 0.1, range [0, 1); also widens the BVH query to r (1 + max_lift).
   double max_lift = 0.1;
+  // Lifts up to this fraction of r are taken to first order (Ω + 2π δ / r,
+  // no second pass over the ball; src/dense/curvature.cpp says why it
+  // holds), larger ones by evaluating again at the lifted point. Unitless,
+  // default 0.01, range [0, max_lift]; 0 = always the second pass.
+  double linear_lift = 0.01;
   // Beyond the paper (Exact only): when more than this many triangles meet
   // a face's sphere (their boxes do), r shrinks by √2 until they fit (at
   // most 8 times) and the centroid is not lifted, so that each face's work

@@ -215,12 +215,23 @@ double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBv
     // mean), so the centroid sits ¼ of that below the mesh's mean
     // surface — δ = ⅛ H₀ · mean |v_i − P|² (measured: removes the bias
     // on spheres, cylinders and tori at every β_r, tests/dense).
+    //
+    // A small lift is taken to first order in δ: off the surface A_in =
+    // r² (4π w − Ω'), w = 1 inside (δ < 0), 0 outside, and the face's own
+    // plane seen from δ above it subtends 2π (1 − |δ| / r), so Ω' ± 2π =
+    // Ω + 2π δ / r; the other triangles' part changes as δ H, second order.
+    // Up to |δ| = linear_lift · r (0.01) that differs from the second pass
+    // below by at most 0.035 in H·r on the ~1M meshes of bench/README.md
+    // (under 1 % of the mean shift's h_c · r), and it saves that pass for
+    // 75-96 % of the faces.
     double m2 = 0;
     for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
     const double h0 = omega / (kPi * r);
     const double lift = params.max_lift * r;
     const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -lift, lift);
-    if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
+    if (std::abs(delta) <= params.linear_lift * r) {
+      if (std::isfinite(delta)) omega += 2.0 * kPi * delta / r;
+    } else if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
       const double om = clippedOmega(scaled, fm.normal, local, P + nf * delta, r, UINT32_MAX);
       // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
       omega = om + (delta < 0 ? -2.0 * kPi : 2.0 * kPi);
@@ -242,6 +253,8 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
     throw Error("meanCurvature: beta_r must be a positive finite number (paper: 1.0 to 2.0)");
   if (!(params.max_lift >= 0 && params.max_lift < 1))
     throw Error("meanCurvature: max_lift must be in [0, 1) (a fraction of the sphere radius; default 0.1)");
+  if (!(params.linear_lift >= 0 && params.linear_lift < 1))
+    throw Error("meanCurvature: linear_lift must be in [0, 1) (a fraction of the sphere radius; default 0.01)");
   for (uint32_t f : faces)
     if (f >= F) throw Error("meanCurvature: face id out of range");
 

@@ -38,6 +38,12 @@ Err curvatureError(const Mesh& m, const std::function<double(const Vec3&)>& expe
   return e;
 }
 
+std::vector<uint32_t> allFaces(const Mesh& m) {
+  std::vector<uint32_t> faces(m.numFaces());
+  for (uint32_t f = 0; f < m.numFaces(); ++f) faces[f] = f;
+  return faces;
+}
+
 void report(const char* what, const Err& e) {
   std::printf("[curvature] %-28s faces %6zu  mean |dH|/H %.4f  max %.4f\n", what, e.n, e.mean_rel, e.max_rel);
 }
@@ -92,8 +98,7 @@ TEST(DenseCurvature, BallFaceCapShrinksTheSphereOnSlivers) {
   report("sliver cylinder, no cap", u);
   EXPECT_GT(u.mean_rel, 0.2);
   // A cap above the count changes nothing, bit for bit.
-  std::vector<uint32_t> faces;
-  for (uint32_t f = 0; f < m.numFaces(); ++f) faces.push_back(f);
+  const std::vector<uint32_t> faces = allFaces(m);
   const std::vector<int32_t> group(m.numFaces(), 0);
   CurvatureParams loose;
   loose.max_ball_faces = 100000;
@@ -268,6 +273,31 @@ TEST(DenseCurvature, MaxLiftBoundsTheCentroidLift) {
   }
   // A table of another mesh is refused.
   EXPECT_THROW(meanCurvature(m, Adjacency{}, faceMetrics(icosphere(1.0, 2)), faces, group, lifted), Error);
+}
+
+TEST(DenseCurvature, FirstOrderLiftAgreesWithTheSecondPass) {
+  // Small lifts are taken to first order (linear_lift); 0 evaluates every
+  // lifted face a second time. On a sphere (edge about 0.1 R, lifts about
+  // 0.004 r) the two agree to a small fraction of H, but are not the same
+  // computation.
+  const Mesh m = icosphere(1.0, 11);
+  const std::vector<uint32_t> faces = allFaces(m);
+  const std::vector<int32_t> group(m.numFaces(), 0);
+  CurvatureParams second;
+  second.linear_lift = 0;
+  const auto a = meanCurvature(m, Adjacency{}, faces, group, second);
+  const auto b = meanCurvature(m, Adjacency{}, faces, group, CurvatureParams{});
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(b[i] - a[i]) / std::abs(a[i]));
+  std::printf("[curvature] first-order lift vs second pass: largest |dH|/H %.5f\n", worst);
+  EXPECT_LE(worst, 1e-3);
+  EXPECT_NE(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+  for (double bad : {-0.1, 1.0, std::nan("")}) {
+    CurvatureParams cp;
+    cp.linear_lift = bad;
+    EXPECT_THROW(meanCurvature(m, Adjacency{}, faces, group, cp), Error) << bad;
+  }
 }
 
 TEST(DenseCurvature, PaperSubdivisionAgreesWithExactIntegral) {
