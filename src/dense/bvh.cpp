@@ -46,6 +46,28 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf
   // coincide): no growth, whose copy was the curvature stage's peak.
   nodes_.reserve(medianTreeNodes(n, std::max(1, leaf_size)));
   build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen);
+  // Boxes and face ids into tree order, in place (cycles of the
+  // permutation; one bit per slot): a leaf's triangles are then contiguous,
+  // not scattered over the slots (the queries' cache misses).
+  std::vector<bool> done(n, false);
+  for (size_t i = 0; i < n; ++i) {
+    if (done[i]) continue;
+    float box[6];
+    std::copy_n(&box_[6 * i], 6, box);
+    const uint32_t face = face_[i];
+    size_t j = i;
+    for (;;) {
+      done[j] = true;
+      const size_t k = tri_[j];
+      if (k == i) break;
+      std::copy_n(&box_[6 * k], 6, &box_[6 * j]);
+      face_[j] = face_[k];
+      j = k;
+    }
+    std::copy_n(box, 6, &box_[6 * j]);
+    face_[j] = face;
+  }
+  std::vector<uint32_t>().swap(tri_);
 }
 
 uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen) {
@@ -99,10 +121,9 @@ void TriangleBvh::query(const Vec3& lo, const Vec3& hi, std::vector<uint32_t>& o
       continue;
     if (nd.count > 0) {
       for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
-        const uint32_t s = tri_[i];
-        const float* b = &box_[6 * s];
+        const float* b = &box_[6 * i];
         if (b[0] > qh[0] || b[3] < ql[0] || b[1] > qh[1] || b[4] < ql[1] || b[2] > qh[2] || b[5] < ql[2]) continue;
-        out.push_back(face_[s]);
+        out.push_back(face_[i]);
       }
       continue;
     }
@@ -138,10 +159,8 @@ bool TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint3
     const Node& nd = nodes_[id];
     if (!boxMeetsBall(nd.lo, nd.hi, c, r2)) continue;
     if (nd.count > 0) {
-      for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
-        const uint32_t s = tri_[i];
-        if (boxMeetsBall(&box_[6 * s], &box_[6 * s + 3], c, r2)) out.push_back(face_[s]);
-      }
+      for (uint32_t i = nd.first; i < nd.first + nd.count; ++i)
+        if (boxMeetsBall(&box_[6 * i], &box_[6 * i + 3], c, r2)) out.push_back(face_[i]);
       if (out.size() > stop) return false;
       continue;
     }

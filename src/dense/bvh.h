@@ -37,9 +37,9 @@ class TriangleBvh {
     uint32_t count;  // leaf: number of triangles; inner: 0
   };
   std::vector<Node> nodes_;
-  std::vector<uint32_t> tri_;   // slots, in tree order
-  std::vector<uint32_t> face_;  // per slot: its face id
-  std::vector<float> box_;      // per slot lo[3], hi[3] (float, widened outwards)
+  std::vector<uint32_t> tri_;   // while building: slots in tree order (then freed)
+  std::vector<uint32_t> face_;  // in tree order (leaves index it): face id
+  std::vector<float> box_;      // in tree order: lo[3], hi[3] (float, widened outwards)
 };
 
 }  // namespace cadseg::dense
