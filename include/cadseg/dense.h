@@ -41,17 +41,18 @@ struct CurvatureParams {
   // Lifts up to this fraction of r are taken to first order (Ω + 2π δ / r,
   // no second pass over the ball; src/dense/curvature.cpp says why it
   // holds), larger ones by evaluating again at the lifted point. Unitless,
-  // default 0.01, range [0, max_lift]; 0 = always the second pass.
+  // default 0.01, range [0, 1); 0 = always the second pass.
   double linear_lift = 0.01;
   // Beyond the paper (Exact only): when more than this many triangles meet
   // a face's sphere (their boxes do), r shrinks by √2 until they fit (at
   // most 8 times) and the centroid is not lifted, so that each face's work
   // is bounded whatever the density. This happens where l_r is set by long
-  // slivers beside fine triangles: on the shared data 0.24 % of the dense
-  // faces, on a 1M re-tessellation of a filleted part a quarter of them,
-  // with most of the work (bench/README.md).
+  // slivers beside fine triangles, mostly on meshes finer than the shared
+  // data (at 512, a third of the dense faces of a ~1M Hotend mount). 256,
+  // not 512: at ~1M up to 0.6x the curvature time, scores within 0.001 on
+  // the shared data and its re-tessellations (bench/README.md).
   // 0 = no cap.
-  size_t max_ball_faces = 512;
+  size_t max_ball_faces = 256;
   int threads = 0;           // 0 = all cores; results identical for any count
   ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };
