@@ -222,8 +222,8 @@ double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBv
     // Ω + 2π δ / r; the other triangles' part changes as δ H, second order.
     // Up to |δ| = linear_lift · r (0.01) that differs from the second pass
     // below by at most 0.035 in H·r on the ~1M meshes of bench/README.md
-    // (under 1 % of the mean shift's h_c · r), and it saves that pass for
-    // 75-96 % of the faces.
+    // (whose scores it left unchanged there and on the shared data), and
+    // it saves that pass for 75-96 % of the faces.
     double m2 = 0;
     for (int c = 0; c < 3; ++c) m2 += norm2(scaled.corner(f, c) - P);
     const double h0 = omega / (kPi * r);
