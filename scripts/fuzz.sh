@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}
 B=${FUZZ_BUILD_DIR:-build-fuzz}
 CC=clang CXX=clang++ cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCADSEG_FUZZ=ON \
-  -DCADSEG_TESTS=OFF -DCADSEG_BENCH=OFF -DCADSEG_OCCT=OFF >/dev/null
-cmake --build "$B" -j"$(nproc)"
+  -DCADSEG_TESTS=OFF -DCADSEG_BENCH=OFF -DCADSEG_OCCT=OFF -DCADSEG_PYTHON=OFF >/dev/null
+cmake --build "$B" -j"$(nproc)" --target cadseg_fuzz_targets
 mkdir -p "$B/findings"
 status=0
 for f in "$B"/fuzz/fuzz_*; do
