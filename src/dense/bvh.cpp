@@ -39,13 +39,13 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf
       cen[3 * s + k] = static_cast<float>(0.5 * (lo + hi));
     }
   }
-  tri_.resize(n);
-  for (size_t i = 0; i < n; ++i) tri_[i] = static_cast<uint32_t>(i);
+  std::vector<uint32_t> tri(n);
+  for (size_t i = 0; i < n; ++i) tri[i] = static_cast<uint32_t>(i);
   if (n == 0) return;
   // Exactly the nodes median splits make (fewer where a node's centroids
   // coincide): no growth, whose copy was the curvature stage's peak.
   nodes_.reserve(medianTreeNodes(n, std::max(1, leaf_size)));
-  build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen);
+  build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen, tri);
   // Boxes and face ids into tree order, in place (cycles of the
   // permutation; one bit per slot): a leaf's triangles are then contiguous,
   // not scattered over the slots (the queries' cache misses).
@@ -58,7 +58,7 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf
     size_t j = i;
     for (;;) {
       done[j] = true;
-      const size_t k = tri_[j];
+      const size_t k = tri[j];
       if (k == i) break;
       std::copy_n(&box_[6 * k], 6, &box_[6 * j]);
       face_[j] = face_[k];
@@ -67,17 +67,17 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf
     std::copy_n(box, 6, &box_[6 * j]);
     face_[j] = face;
   }
-  std::vector<uint32_t>().swap(tri_);
 }
 
-uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen) {
+uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen,
+                            std::vector<uint32_t>& tri) {
   const uint32_t id = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back({});
   Node nd;
   float clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (int k = 0; k < 3; ++k) { nd.lo[k] = INFINITY; nd.hi[k] = -INFINITY; }
   for (uint32_t i = begin; i < end; ++i) {
-    const uint32_t f = tri_[i];
+    const uint32_t f = tri[i];
     for (int k = 0; k < 3; ++k) {
       nd.lo[k] = std::min(nd.lo[k], box_[6 * f + k]);
       nd.hi[k] = std::max(nd.hi[k], box_[6 * f + 3 + k]);
@@ -96,12 +96,12 @@ uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const s
     return id;
   }
   const uint32_t mid = begin + cnt / 2;
-  std::nth_element(tri_.begin() + begin, tri_.begin() + mid, tri_.begin() + end, [&](uint32_t x, uint32_t y) {
+  std::nth_element(tri.begin() + begin, tri.begin() + mid, tri.begin() + end, [&](uint32_t x, uint32_t y) {
     const float cx = cen[3 * x + axis], cy = cen[3 * y + axis];
     return cx < cy || (cx == cy && x < y);
   });
-  build(begin, mid, leaf_size, cen);  // lands at id + 1
-  nd.first = build(mid, end, leaf_size, cen);
+  build(begin, mid, leaf_size, cen, tri);  // lands at id + 1
+  nd.first = build(mid, end, leaf_size, cen, tri);
   nd.count = 0;
   nodes_[id] = nd;
   return id;

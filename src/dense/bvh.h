@@ -30,14 +30,15 @@ class TriangleBvh {
   bool queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out, size_t limit = SIZE_MAX) const;
 
  private:
-  uint32_t build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen);
+  // tri: the slots, reordered into tree order as the nodes are made.
+  uint32_t build(uint32_t begin, uint32_t end, int leaf_size, const std::vector<float>& cen,
+                 std::vector<uint32_t>& tri);
   struct Node {
     float lo[3], hi[3];
-    uint32_t first;  // leaf: first index into tri_; inner: right child (left = this + 1)
+    uint32_t first;  // leaf: first index into face_ / box_; inner: right child (left = this + 1)
     uint32_t count;  // leaf: number of triangles; inner: 0
   };
   std::vector<Node> nodes_;
-  std::vector<uint32_t> tri_;   // while building: slots in tree order (then freed)
   std::vector<uint32_t> face_;  // in tree order (leaves index it): face id
   std::vector<float> box_;      // in tree order: lo[3], hi[3] (float, widened outwards)
 };

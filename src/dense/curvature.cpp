@@ -229,8 +229,8 @@ double exactH(const Mesh& scaled, const FaceMetrics& fm, const dense::TriangleBv
     const double h0 = omega / (kPi * r);
     const double lift = params.max_lift * r;
     const double delta = std::clamp(0.125 * h0 * m2 / 3.0, -lift, lift);
-    if (std::abs(delta) <= params.linear_lift * r) {
-      if (std::isfinite(delta)) omega += 2.0 * kPi * delta / r;
+    if (std::abs(delta) <= params.linear_lift * r) {  // false for a NaN
+      omega += 2.0 * kPi * delta / r;
     } else if (std::abs(delta) > 1e-9 * r && std::isfinite(delta)) {
       const double om = clippedOmega(scaled, fm.normal, local, P + nf * delta, r, UINT32_MAX);
       // Off the surface: A_in = r² (4π w − Ω), w = 1 inside (δ < 0), 0 outside.
