@@ -202,6 +202,8 @@ void sparseParams(List& l) {
   l.count(F(sparse, recover_failed_share), {}, 1, kCount, {}, "cadseg §4: ... or chain patches divided by this");
   l.real(F(sparse, recover_whole_retry_share), {}, {}, 0, 1, {},
          "cadseg §4: a chain part that failed whole is refitted whole once failed seeds took this share of it (0 = each time)");
+  l.boolean(F(sparse, recover_drop_failed_span), {},
+            "cadseg §4: a seed grown to span its radii that fits nothing takes all its patches out of seeding");
   l.count(F(sparse, check_rounds), {}, 1, 1000, "fits", "cadseg §4: fits per curved-group check");
   l.pos(F(sparse, keep_share), {}, {}, 1, {}, "cadseg §4: share of a group's patches that must lie on its fit");
   l.pos(F(sparse, type_tol_scale), {}, {}, 1e6, {},
@@ -313,6 +315,8 @@ void typingParams(List& l) {
          "typing: faces about a non-manifold edge within this angle are coincident (float noise)");
   l.count(F(typing, split_min_faces), "--split-min-faces", 0, kCount, "faces",
           "typing: freeform regions with at least this many faces are re-segmented by §4 (0 = off)");
+  l.boolean(F(typing, resegment_drop_failed_span), {},
+            "typing: that re-segmentation runs §4 with sparse.recover_drop_failed_span on");
   l.real(F(typing, plane_area_ratio), "--plane-area-ratio", {}, 0, 1e6, {},
          "typing: a plane found in that re-segmentation must be this many times larger than its neighbouring faces");
 }

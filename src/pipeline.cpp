@@ -196,8 +196,10 @@ Segmentation segment(const Mesh& mesh, const PipelineParams& params, const Progr
   }
   // Typing re-segments freeform regions with §4 (every face sparse) through
   // this callback: only this file calls the stages.
+  SparseParams reseg_sparse = params.sparse;
+  reseg_sparse.recover_drop_failed_span |= params.typing.resegment_drop_failed_span;
   const Resegment resegment = [&](const Mesh& sub, const Adjacency& sub_adj) {
-    return segmentSparse(sub, sub_adj, std::vector<uint8_t>(sub.numFaces(), 0), params.sparse).region_of_face;
+    return segmentSparse(sub, sub_adj, std::vector<uint8_t>(sub.numFaces(), 0), reseg_sparse).region_of_face;
   };
   // Typing runs its independent per-region fits on TBB.
   TypingParams tp = params.typing;

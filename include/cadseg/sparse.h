@@ -118,6 +118,17 @@ struct SparseParams {
   // Bounds the refits of a finely meshed freeform
   // chain, every seed of which takes it whole, to a logarithmic count.
   double recover_whole_retry_share = 0.05;
+  // A seed that fitted while short, grown to span recover_seed_radii but
+  // not to all of its part of the chain, that then fits nothing (cylinder,
+  // cone and, with recover_blends, sphere and torus) takes that whole grown
+  // set out of seeding, not only its dense-seeded patches. On a finely
+  // meshed freeform surface, every face sparse (typing's re-segmentation),
+  // each triangle is a patch and the seeds next to a failed one grow nearly
+  // the same set and fail again, a fit over the whole span each time.
+  // Off by default (§4 on the whole mesh, where it was measured to save no
+  // time: bench/README.md); typing's resegment_drop_failed_span turns it on
+  // for the re-segmentation.
+  bool recover_drop_failed_span = false;
   // A group's check (type_by_fit / verify_curved) fits at most check_rounds
   // times (>= 1), dropping the patches off the surface each time; the group
   // is no surface when fewer than keep_share (fraction, (0, 1]) of its

@@ -180,6 +180,11 @@ struct TypingParams {
   // below; none without one); the pieces that fit a primitive are kept (0
   // disables).
   uint32_t split_min_faces = 4;
+  // ...by §4 with sparse.recover_drop_failed_span on (the callback's
+  // SparseParams): the failed seeds of a finely meshed freeform region
+  // would otherwise refit nearly the same span hundreds of times
+  // (bench/README.md, "The resegment pass: a failed span seeds no more").
+  bool resegment_drop_failed_span = true;
   // ...and a plane piece of that split is kept only when its area exceeds
   // this times the largest neighbouring face of the region (paper §4.3's
   // α_area rule: a blend's grid quads are planar too).

@@ -139,7 +139,8 @@ bool SparseRun::tryBlend(const std::vector<uint32_t>& members, uint32_t num_plan
 
 // Several surfaces in one chain: grow from seeds of a few patches, largest
 // patches first. After a failed seed set, its dense-seeded patches (the
-// bulk of a blend's chain) seed no more; failed attempts per chain are
+// bulk of a blend's chain) seed no more (all of its patches when it failed
+// grown to span its radii, with recover_drop_failed_span); failed attempts per chain are
 // capped at max(recover_max_failed, chain size / recover_failed_share).
 // Both bound the fits. A seed that takes all of its part of the chain, when
 // that part already failed whole, is not fitted again (the part has only
@@ -199,6 +200,7 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
     std::sort(sorted.begin(), sorted.end());
     CurvedGroup g;
     bool kept = testGroup(sorted, num_planes, g);
+    bool span_failed = false;  // the grown seed (not its whole part) fitted nothing
     const double k = prm_.recover_seed_radii;
     if (kept && k > 0 && head < set.size() && axialSpanInRadii(g) < k) {
       const double need = k * localRadius(g);
@@ -230,6 +232,7 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
           // is all the chain could give).
           kept = testGroup(sorted, num_planes, g) && (whole || axialSpanInRadii(g) >= k);
           if (!kept && prm_.recover_blends) kept = tryBlend(sorted, num_planes, g);
+          span_failed = !kept && !whole;
           if (!kept && whole) {
             const Bounds b = bounds(mesh_, facesOf(sorted));
             whole_failures_.push_back({epoch, b.extent(), uint32_t(set.size()), 0});
@@ -241,8 +244,9 @@ void SparseRun::recoverChain(std::vector<uint32_t>& chain, uint32_t num_planes) 
     if (kept) {
       registerGroup(std::move(g));
     } else {
+      const bool drop_all = span_failed && prm_.recover_drop_failed_span;
       for (uint32_t q : set)
-        if (q >= P_.num_sparse || q == seed) {
+        if (drop_all || q >= P_.num_sparse || q == seed) {
           if (rem[q] && whole_failed_[q]) ++whole_failures_[whole_failed_[q] - 1].removed;
           rem[q] = 0;
         }

@@ -56,6 +56,20 @@ double areaShareTyped(const Builder& B, SurfaceType t, const SparseParams& p) {
   return in / all;
 }
 
+// The unit square as an n x n grid of quads, its interior vertices moved by
+// up to 0.3 of a step (an irregular mesher's triangles, each its own §4.1
+// patch), at height z(x, y), on GT segment seg.
+template <class Height>
+void jitteredSheet(Builder& B, int n, Height&& z, int seg = -1) {
+  auto at = [&](int i, int j) {
+    const double jitter = (i > 0 && i < n && j > 0 && j < n) ? 0.3 * std::sin(12.9898 * i + 78.233 * j) : 0.0;
+    const double x = (i + jitter) / n, y = (j + 0.7 * jitter) / n;
+    return Vec3{x, y, z(x, y)};
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) B.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), seg);
+}
+
 }  // namespace
 
 // A fillet torus of R/r = 100 (the 0.18 mm fillet on an 18 mm arc of a
@@ -95,14 +109,7 @@ TEST(SparseRecover, FineCylinderFilletStillRecovered) {
 // regions (3262, 9 recovered).
 TEST(SparseRecover, AChainThatFailedWholeIsNotRefitted) {
   Builder B;
-  const int n = 50;
-  auto at = [&](int i, int j) {
-    const double jitter = (i > 0 && i < n && j > 0 && j < n) ? 0.3 * std::sin(12.9898 * i + 78.233 * j) : 0.0;
-    const double x = (i + jitter) / n, y = (j + 0.7 * jitter) / n;
-    return Vec3{x, y, 0.08 * std::sin(3 * x) * std::cos(2.5 * y)};
-  };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) B.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  jitteredSheet(B, 50, [](double x, double y) { return 0.08 * std::sin(3 * x) * std::cos(2.5 * y); });
   const Mesh m = normalized(B.mesh);
   const Adjacency adj = buildAdjacency(m);
   const SparseResult r = segmentSparse(m, adj, std::vector<uint8_t>(m.numFaces(), 0), SparseParams{});
@@ -113,4 +120,38 @@ TEST(SparseRecover, AChainThatFailedWholeIsNotRefitted) {
   every.recover_whole_retry_share = 0;
   const SparseResult r0 = segmentSparse(m, adj, std::vector<uint8_t>(m.numFaces(), 0), every);
   EXPECT_GT(r0.recover_fitted, 50 * m.numFaces());
+}
+
+// A finely meshed bumpy sheet (local radii about a third of its width),
+// every face sparse (as typing re-segments a freeform region): each seed
+// fits a cylinder while short and fails once grown to span two radii, and
+// with only the failed seed itself taken out, the next seed grew almost the
+// same span and failed again. recover_drop_failed_span takes the grown set
+// out: measured 10.5 -> 4.6 patches fitted per face here. Beside it, apart,
+// a fine straight fillet is still recovered whole as one cylinder.
+TEST(SparseRecover, AFailedSpanSeedsNoMore) {
+  Builder B;
+  jitteredSheet(B, 60, [](double x, double y) { return 0.03 * std::sin(11 * x) * std::cos(9 * y); },
+                B.segment(SurfaceType::Freeform));
+  const Builder tube = quarterTube(0, 0.1, 1, 0.02);
+  const int cyl = B.segment(SurfaceType::Cylinder);
+  const size_t first_tube_face = B.mesh.numFaces();
+  for (const Tri& t : tube.mesh.triangles) {
+    const Vec3 o{0, 0, 2};  // well away from the sheet
+    B.tri(tube.mesh.positions[t[0]] + o, tube.mesh.positions[t[1]] + o, tube.mesh.positions[t[2]] + o, cyl);
+  }
+  const Mesh m = normalized(B.mesh);
+  const Adjacency adj = buildAdjacency(m);
+  const std::vector<uint8_t> sparse(m.numFaces(), 0);
+  SparseParams drop;
+  drop.recover_drop_failed_span = true;
+  const SparseResult keep = segmentSparse(m, adj, sparse, SparseParams{});
+  const SparseResult dropped = segmentSparse(m, adj, sparse, drop);
+  EXPECT_LT(2 * dropped.recover_fitted, keep.recover_fitted);
+  for (const SparseResult* r : {&keep, &dropped}) {
+    const int32_t t = r->region_of_face[first_tube_face];
+    ASSERT_GE(t, 0);
+    EXPECT_EQ(r->regions[size_t(t)].type, SurfaceType::Cylinder);
+    for (size_t f = first_tube_face; f < m.numFaces(); ++f) EXPECT_EQ(r->region_of_face[f], t);
+  }
 }
