@@ -37,6 +37,15 @@ struct TypingParams {
   // normal: a one-row strip of a fillet has coplanar vertices but turning
   // normals.
   double plane_normal_deg = 0.5;
+  // A region that a curved type fits but whose plane holds its vertices
+  // within the tolerance above, with the faces whose normals agree with that
+  // plane (plane_normal_deg) holding most of its area, is that plane: a
+  // plane is every curved type's limit, and at fine densities a plane region
+  // keeps a fringe of its fillet's first row, which fails plane_normal_deg
+  // and left a cylinder of radius 100x the part fitting as well. A curved
+  // surface spanning more than twice plane_normal_deg has most of its
+  // normals off any plane.
+  bool plane_not_curved = true;
   // Adjacent regions merge when every vertex of the smaller lies within
   // merge_factor x tolerance of the larger's primitive (the smaller may be
   // freeform: a fragment of the larger's surface).

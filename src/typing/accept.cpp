@@ -23,6 +23,16 @@ bool planeNormalsAgree(const FaceMetrics& fm, const std::vector<uint32_t>& faces
   return true;
 }
 
+double offPlaneAreaShare(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Vec3& n, double max_deg) {
+  const double c = std::cos(max_deg * M_PI / 180.0);
+  double off = 0, all = 0;
+  for (uint32_t f : faces) {
+    all += fm.area[f];
+    if (std::fabs(dot(fm.normal[f], n)) < c) off += fm.area[f];
+  }
+  return all > 0 ? off / all : 0.0;
+}
+
 double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Primitive& pr) {
   if (pr.type != SurfaceType::Cylinder && pr.type != SurfaceType::Cone) return 0;
   const auto [e1, e2] = fit::perpendicularPair(normalized(pr.axis));

@@ -11,6 +11,30 @@ namespace cadseg {
 
 using namespace typing;
 
+namespace {
+
+// A large region's curved fits (the torus retry, the exact tier) run on a
+// stride subsample of kSub to 2 x kSub points and are checked on every vertex.
+constexpr size_t kSub = 1024;
+
+Sample strided(const Sample& s) {
+  Sample sub;
+  const size_t stride = s.pts.size() / kSub;
+  for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
+  return sub;
+}
+
+// The torus fitted from a cone's axis (on a subsample when large), evaluated on every vertex.
+std::optional<FitResult> torusFromCone(const Sample& s, const Primitive& cone, bool large) {
+  if (!large) return fitTorus(s.pts, s.nrm, &cone);
+  const Sample sub = strided(s);
+  std::optional<FitResult> alt = fitTorus(sub.pts, sub.nrm, &cone);
+  if (alt) alt = evaluateFit(alt->prim, s.pts);
+  return alt;
+}
+
+}  // namespace
+
 Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_t>& faces, const TypingParams& p,
                  const Primitive& hint) {
   Region r;
@@ -42,16 +66,7 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // within the looser tolerance is a freeform face's approximation), and
   // only on a region of at least twice minPoints: a few faces of a
   // B-spline lie on some torus to that precision as well.
-  // A large region's curved fits below (this retry, the exact tier) run on a
-  // stride subsample of kSub to 2 x kSub points and are checked on every vertex.
-  constexpr size_t kSub = 1024;
   const bool large = s.pts.size() > 2 * kSub;
-  auto strided = [&] {
-    Sample sub;
-    const size_t stride = s.pts.size() / kSub;
-    for (size_t i = 0; i < s.pts.size(); i += stride) sub.pts.push_back(s.pts[i]), sub.nrm.push_back(s.nrm[i]);
-    return sub;
-  };
   bool torus_retried = false;
   auto fitOf = [&](SurfaceType t) -> const std::optional<FitResult>& {
     const std::optional<FitResult>& f = fitOnce(t);
@@ -59,14 +74,7 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
     torus_retried = true;
     if (s.pts.size() < 2 * minPoints(SurfaceType::Torus)) return f;
     if (const std::optional<FitResult>& cone = fitOnce(SurfaceType::Cone)) {
-      std::optional<FitResult> alt;
-      if (large) {
-        const Sample sub = strided();
-        alt = fitTorus(sub.pts, sub.nrm, &cone->prim);
-        if (alt) alt = evaluateFit(alt->prim, s.pts);
-      } else {
-        alt = fitTorus(s.pts, s.nrm, &cone->prim);
-      }
+      const std::optional<FitResult> alt = torusFromCone(s, cone->prim, large);
       if (alt && p.exact_type_tol > 0 && accepts(*alt, p.exact_type_tol, p)) fits[int(t)] = alt;
     }
     return fits[int(t)];
@@ -86,7 +94,7 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // elsewhere the exact tier costs one pass over the vertices per type.
   const double exact = p.exact_type_tol;
   auto subsampleFit = [&](SurfaceType t) -> std::optional<FitResult> {
-    const auto f = fitType(t, strided(), t == hint.type ? hint.axis : Vec3{});
+    const auto f = fitType(t, strided(s), t == hint.type ? hint.axis : Vec3{});
     if (!f) return std::nullopt;
     return evaluateFit(f->prim, s.pts);
   };
@@ -109,11 +117,23 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
       const std::optional<FitResult> f = t == SurfaceType::Plane || !large ? fitOf(t) : subsampleFit(t);
       if (holds(t, f, exact)) return finish(*f);
     }
+  // A plane is every curved type's limit: at fine densities a plane region
+  // keeps a fringe of its fillet's first row, fails plane_normal_deg on it,
+  // and a cylinder of radius 100x the part fits as well. Where the plane
+  // holds the vertices and most of the area agrees with its normal, the
+  // region is that plane (TypingParams::plane_not_curved).
+  std::optional<bool> flat;
+  auto flatter = [&] {
+    const std::optional<FitResult>& pl = fitOf(SurfaceType::Plane);
+    if (!p.plane_not_curved || !pl || !accepts(*pl, tol, p)) return false;
+    if (!flat) flat = offPlaneAreaShare(fm, faces, pl->prim.axis, p.plane_normal_deg) < 0.5;
+    return *flat;
+  };
   // A hint from §4 (a Gauss-map cylinder or cone) is kept when it still fits:
   // small regions cannot determine their surface on their own.
   if (hint.type != SurfaceType::Freeform && hint.type != SurfaceType::Plane) {
     const FitResult e = evaluateFit(hint, s.pts);
-    if (accepts(e, tol, p) && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg &&
+    if (accepts(e, tol, p) && !flatter() && maxFacetSpan(m, faces, hint) <= p.max_facet_span_deg &&
         meanNormalDeviation(fm, faces, hint) <= p.curved_normal_deg && !passes(SurfaceType::Plane, tol)) {
       // Refit with the hint's axis when the region can carry it.
       if (s.pts.size() >= minPoints(hint.type))
@@ -123,7 +143,10 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   }
   for (SurfaceType t : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Cone, SurfaceType::Sphere,
                         SurfaceType::Torus})
-    if (passes(t, tol)) return finish(*fitOf(t));
+    if (passes(t, tol)) {
+      if (t != SurfaceType::Plane && flatter()) return finish(*fitOf(SurfaceType::Plane));
+      return finish(*fitOf(t));
+    }
   r.type = SurfaceType::Freeform;
   r.fit = Primitive{};
   r.rms = 0;

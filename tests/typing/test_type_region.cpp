@@ -101,3 +101,61 @@ TEST(TypingTypeRegion, NarrowTorusBandTypesAsItsTorusFromTheConesAxis) {
   EXPECT_NEAR(t.fit.radius / k, R, 1e-4);
   EXPECT_NEAR(t.fit.radius2 / k, r, 1e-4);
 }
+
+// A plane 60 x 20 meshed as exporters mesh planes (vertices on its rims
+// only: long triangles zipped across), with a fringe of its fillet's first
+// row along one side (a cylinder r 3 tangent to it, the row turning 1.4
+// degrees, as at ~1M triangles): the plane holds the vertices within the
+// tolerance but the fringe fails plane_normal_deg, and a cylinder of a
+// radius far beyond the part fits as loosely. With plane_not_curved the
+// region is the plane; three rows of the fillet alone stay its cylinder.
+namespace {
+std::vector<uint32_t> allFaces(const Mesh& m) {
+  std::vector<uint32_t> all(m.numFaces());
+  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+  return all;
+}
+
+test::MeshBuilder plateWithFringe(int fillet_rows, bool plate) {
+  test::MeshBuilder B;
+  const double r = 3, step = 1.4 * M_PI / 180.0;
+  auto fillet = [&](double x, int j) {  // row line j of the fillet along y = 20
+    const double t = step * j;
+    return Vec3{x, 20 + r * std::sin(t), -r + r * std::cos(t)};
+  };
+  for (int i = 0; i < 60; ++i) {
+    const double x0 = i, x1 = i + 1;
+    if (plate) {
+      B.tri({x0, 0, 0}, {x1, 0, 0}, {x1, 20, 0});
+      B.tri({x0, 0, 0}, {x1, 20, 0}, {x0, 20, 0});
+    }
+    for (int j = 0; j < fillet_rows; ++j) {
+      B.tri(fillet(x0, j), fillet(x1, j), fillet(x1, j + 1));
+      B.tri(fillet(x0, j), fillet(x1, j + 1), fillet(x0, j + 1));
+    }
+  }
+  return B;
+}
+}  // namespace
+
+TEST(TypingTypeRegion, APlaneWithAFringeOfItsFilletIsThePlane) {
+  const test::MeshBuilder B = plateWithFringe(1, true);
+  const Mesh s = normalized(B.mesh);
+  const FaceMetrics fm = faceMetrics(s);
+  const std::vector<uint32_t> all = allFaces(s);
+  TypingParams off;
+  off.plane_not_curved = false;
+  const Region before = typeFaces(s, fm, all, off);
+  ASSERT_EQ(before.type, SurfaceType::Cylinder);
+  EXPECT_GT(before.fit.radius, 10.0);  // the part is 1 long (scaled frame)
+  const Region r = typeFaces(s, fm, all, {});
+  EXPECT_EQ(r.type, SurfaceType::Plane);
+  EXPECT_GT(std::fabs(r.fit.axis.z), 0.99999);
+
+  const test::MeshBuilder F = plateWithFringe(3, false);
+  const Mesh fs = normalized(F.mesh);
+  const Region c = typeFaces(fs, faceMetrics(fs), allFaces(fs), {});
+  EXPECT_EQ(c.type, SurfaceType::Cylinder);
+  const double k = norm(fs.positions[0] - fs.positions[1]) / norm(F.mesh.positions[0] - F.mesh.positions[1]);
+  EXPECT_NEAR(c.fit.radius / k, 3.0, 1e-3);
+}
