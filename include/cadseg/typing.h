@@ -179,7 +179,8 @@ struct TypingParams {
   double facet_strip_area_ratio = 4.0;
   // A cylinder or cone facet spans at most this angle (degrees) around the
   // axis: exporters cap it (OCCT: 0.5 rad). A triangle spanning more is a
-  // flat (a chord plane), not part of the curved surface.
+  // flat (a chord plane), not part of the curved surface. A corner on the
+  // axis (a pointed cone's apex) has no angle around it and is left out.
   double max_facet_span_deg = 40.0;
   // A curved primitive also needs the faces' normals within this mean angle
   // (degrees, area weighted) of its normal at their centroids.

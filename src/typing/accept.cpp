@@ -38,13 +38,19 @@ double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
   const auto [e1, e2] = fit::perpendicularPair(normalized(pr.axis));
   double worst = 0;
   for (uint32_t f : faces) {
-    double th[3];
+    double th[3], rho[3], far = 0;
     for (int c = 0; c < 3; ++c) {
       const Vec3 v = m.corner(f, c) - pr.point;
-      th[c] = std::atan2(dot(v, e2), dot(v, e1));
+      const double x = dot(v, e1), y = dot(v, e2);
+      th[c] = std::atan2(y, x);
+      rho[c] = std::hypot(x, y);
+      far = std::max(far, rho[c]);
     }
+    // A corner on the axis (a cone's apex) has no angle around it.
+    const double near = 1e-3 * far;
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
+        if (rho[i] <= near || rho[j] <= near) continue;
         double d = std::fabs(th[i] - th[j]);
         if (d > M_PI) d = 2 * M_PI - d;
         worst = std::max(worst, d);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cadseg/synth.h"
+#include "mesh_builder.h"
 #include "typing/accept.h"
 
 using namespace cadseg;
@@ -91,4 +92,33 @@ TEST(TypingAccept, AcceptsBoundsRmsAndLargestDeviation) {
   EXPECT_FALSE(accepts(f, 1e-4, p));
   f.rms = std::nan("");
   EXPECT_FALSE(accepts(f, 1.0, p));
+}
+
+// A pointed cone's apex lies on its axis and has no angle around it: the
+// apex fan's facets span 360 / n, not the angle atan2 gives a point on the
+// axis (a 70° cone typed a torus: occt__bug25045's tip).
+TEST(TypingAccept, AConesApexSpansNothing) {
+  test::MeshBuilder B;
+  const int n = 48;
+  const double t = std::tan(70.0 * M_PI / 180.0);
+  auto ring = [&](double z, int i) {
+    const double a = 2 * M_PI * i / n, rho = z * t;
+    return Vec3{rho * std::cos(a), rho * std::sin(a), z};
+  };
+  for (int i = 0; i < n; ++i) {
+    B.tri({0, 0, 0}, ring(1, i), ring(1, i + 1));
+    B.quad(ring(1, i), ring(2, i), ring(2, i + 1), ring(1, i + 1));
+  }
+  std::vector<uint32_t> all(B.mesh.numFaces());
+  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+  Primitive cone;
+  cone.type = SurfaceType::Cone;
+  cone.point = {0, 0, 0};
+  cone.axis = {0, 0, 1};
+  cone.angle = 70.0 * M_PI / 180.0;
+  EXPECT_NEAR(maxFacetSpan(B.mesh, all, cone), 360.0 / n, 1e-6);
+  const Mesh s = normalized(B.mesh);
+  const Region r = typeFaces(s, faceMetrics(s), all, {});
+  EXPECT_EQ(r.type, SurfaceType::Cone);
+  EXPECT_NEAR(r.fit.angle, cone.angle, 1e-5);
 }
