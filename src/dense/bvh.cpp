@@ -45,6 +45,7 @@ TriangleBvh::TriangleBvh(const Mesh& mesh, std::vector<uint32_t> faces, int leaf
   // Exactly the nodes median splits make (fewer where a node's centroids
   // coincide): no growth, whose copy was the curvature stage's peak.
   nodes_.reserve(medianTreeNodes(n, std::max(1, leaf_size)));
+  range_.reserve(2 * nodes_.capacity());
   build(0, static_cast<uint32_t>(n), std::max(1, leaf_size), cen, tri);
   // Boxes and face ids into tree order, in place (cycles of the
   // permutation; one bit per slot): a leaf's triangles are then contiguous,
@@ -73,6 +74,8 @@ uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, int leaf_size, const s
                             std::vector<uint32_t>& tri) {
   const uint32_t id = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back({});
+  range_.push_back(begin);
+  range_.push_back(end);
   Node nd;
   float clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (int k = 0; k < 3; ++k) { nd.lo[k] = INFINITY; nd.hi[k] = -INFINITY; }
@@ -143,6 +146,15 @@ inline bool boxMeetsBall(const float* lo, const float* hi, const double* c, doub
   }
   return d2 <= r2;
 }
+// The whole box within the ball: its farthest corner is.
+inline bool boxInBall(const float* lo, const float* hi, const double* c, double r2) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::max(c[k] - static_cast<double>(lo[k]), static_cast<double>(hi[k]) - c[k]);
+    d2 += e * e;
+  }
+  return d2 <= r2;
+}
 }  // namespace
 
 bool TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint32_t>& out, size_t limit) const {
@@ -158,6 +170,14 @@ bool TriangleBvh::queryBall(const Vec3& centre, double radius, std::vector<uint3
     const uint32_t id = stack[--sp];
     const Node& nd = nodes_[id];
     if (!boxMeetsBall(nd.lo, nd.hi, c, r2)) continue;
+    if (boxInBall(nd.lo, nd.hi, c, r2)) {
+      // Every triangle below meets the ball (its box lies in this one), and
+      // the subtree's triangles are contiguous in tree order: the same list
+      // as visiting them, without a test each.
+      out.insert(out.end(), face_.begin() + range_[2 * id], face_.begin() + range_[2 * id + 1]);
+      if (out.size() > stop) return false;
+      continue;
+    }
     if (nd.count > 0) {
       for (uint32_t i = nd.first; i < nd.first + nd.count; ++i)
         if (boxMeetsBall(&box_[6 * i], &box_[6 * i + 3], c, r2)) out.push_back(face_[i]);

@@ -39,6 +39,7 @@ class TriangleBvh {
     uint32_t count;  // leaf: number of triangles; inner: 0
   };
   std::vector<Node> nodes_;
+  std::vector<uint32_t> range_;  // per node: its subtree's first and end index into face_ (contiguous)
   std::vector<uint32_t> face_;  // in tree order (leaves index it): face id
   std::vector<float> box_;      // in tree order: lo[3], hi[3] (float, widened outwards)
 };

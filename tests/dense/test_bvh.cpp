@@ -69,6 +69,28 @@ TEST(TriangleBvh, BallQueryMatchesBruteForce) {
   }
 }
 
+// Whole subtrees inside the ball are listed at once: the list keeps the
+// tree order that the box query (which tests every triangle) gives.
+TEST(TriangleBvh, BallQueryKeepsTreeOrder) {
+  const Mesh m = randomSoup(3000, 7);
+  const dense::TriangleBvh bvh(m);
+  std::vector<uint32_t> tree;
+  bvh.query({-1, -1, -1}, {2, 2, 2}, tree);
+  ASSERT_EQ(tree.size(), m.numFaces());
+  std::vector<size_t> pos(m.numFaces());
+  for (size_t i = 0; i < tree.size(); ++i) pos[tree[i]] = i;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.2, 0.8), rad(0.1, 0.5);
+  size_t longest = 0;
+  for (int q = 0; q < 100; ++q) {
+    std::vector<uint32_t> got;
+    bvh.queryBall({u(rng), u(rng), u(rng)}, rad(rng), got);
+    for (size_t i = 1; i < got.size(); ++i) ASSERT_LT(pos[got[i - 1]], pos[got[i]]) << "query " << q;
+    longest = std::max(longest, got.size());
+  }
+  EXPECT_GT(longest, 1000u);  // balls that hold whole subtrees
+}
+
 TEST(TriangleBvh, BallQueryWithLimitStopsOnlyAboveIt) {
   // With a limit the query says whether the whole set is larger than it;
   // when it is not, the set is the unlimited one, in the same order.
