@@ -7,6 +7,7 @@
 #include "cadseg/synth.h"
 #include "mesh_builder.h"
 #include "typing/accept.h"
+#include "typing/typing_util.h"
 
 using namespace cadseg;
 using namespace cadseg::typing;
@@ -109,8 +110,7 @@ TEST(TypingAccept, AConesApexSpansNothing) {
     B.tri({0, 0, 0}, ring(1, i), ring(1, i + 1));
     B.quad(ring(1, i), ring(2, i), ring(2, i + 1), ring(1, i + 1));
   }
-  std::vector<uint32_t> all(B.mesh.numFaces());
-  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+  const std::vector<uint32_t> all = test::allFaces(B.mesh);
   Primitive cone;
   cone.type = SurfaceType::Cone;
   cone.point = {0, 0, 0};

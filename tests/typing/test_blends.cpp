@@ -2,22 +2,13 @@
 // region grows back whole; developable regions (a box) seed nothing.
 #include <gtest/gtest.h>
 
-#include <numeric>
 
 #include "cadseg/synth.h"
 #include "typing/typing_util.h"
 
 using namespace cadseg;
 
-namespace {
-
-std::vector<uint32_t> allFaces(const Mesh& m) {
-  std::vector<uint32_t> all(m.numFaces());
-  std::iota(all.begin(), all.end(), 0u);
-  return all;
-}
-
-}  // namespace
+using test::allFaces;
 
 TEST(TypingBlends, SphereGrowsWholeFromOneSeed) {
   Normalization nz;

@@ -3,7 +3,6 @@
 // carving a box given as one region.
 #include <gtest/gtest.h>
 
-#include <numeric>
 
 #include "cadseg/synth.h"
 #include "typing/typing_util.h"
@@ -13,8 +12,7 @@ using namespace cadseg;
 TEST(TypingResegment, PiecesThenLeftoversByFirstFace) {
   const Fixture fx = box();
   const Mesh s = normalized(fx.mesh);
-  std::vector<uint32_t> all(s.numFaces());
-  std::iota(all.begin(), all.end(), 0u);
+  const std::vector<uint32_t> all = test::allFaces(s);
   // A callback that finds only GT segment 2 (as piece id 7: ids need not be dense).
   size_t calls = 0;
   const Resegment seg2 = [&](const Mesh& sub, const Adjacency&) {

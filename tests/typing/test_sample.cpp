@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numeric>
 
 #include "cadseg/synth.h"
 #include "typing/sample.h"
+#include "typing/typing_util.h"
 
 using namespace cadseg;
 using namespace cadseg::typing;
@@ -13,8 +13,7 @@ using namespace cadseg::typing;
 TEST(TypingSample, BoxSampleHasItsEightCornersAreaAndDiagonal) {
   const Mesh s = normalized(box(40, 30, 20).mesh);
   const FaceMetrics fm = faceMetrics(s);
-  std::vector<uint32_t> all(s.numFaces());
-  std::iota(all.begin(), all.end(), 0u);
+  const std::vector<uint32_t> all = test::allFaces(s);
   const Sample smp = sampleFaces(s, fm, all);
   EXPECT_EQ(smp.pts.size(), 8u);
   EXPECT_NEAR(smp.area, 2 * (1.0 * 0.75 + 1.0 * 0.5 + 0.75 * 0.5), 1e-12);
@@ -56,8 +55,7 @@ TEST(TypingSample, DeepInteriorVerticesOfACylinderSideAreItsMiddleCircles) {
   }
   // A closed surface has no rim: every vertex is deep.
   const Mesh b = box().mesh;
-  std::vector<uint32_t> all(b.numFaces());
-  std::iota(all.begin(), all.end(), 0u);
+  const std::vector<uint32_t> all = test::allFaces(b);
   EXPECT_EQ(deepInteriorVertices(b, all), 8u);
   EXPECT_EQ(deepInteriorVertices(b, {}), 0u);
 }

@@ -91,10 +91,7 @@ TEST(TypingTypeRegion, NarrowTorusBandTypesAsItsTorusFromTheConesAxis) {
     }
   }
   const Mesh s = normalized(B.mesh);
-  const FaceMetrics fm = faceMetrics(s);
-  std::vector<uint32_t> all(s.numFaces());
-  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
-  const Region t = typeFaces(s, fm, all, {});
+  const Region t = typeFaces(s, faceMetrics(s), test::allFaces(s), {});
   ASSERT_EQ(t.type, SurfaceType::Torus);
   EXPECT_LT(t.rms, 1e-7);
   const double k = norm(s.positions[0] - s.positions[1]) / norm(B.mesh.positions[0] - B.mesh.positions[1]);
@@ -110,11 +107,7 @@ TEST(TypingTypeRegion, NarrowTorusBandTypesAsItsTorusFromTheConesAxis) {
 // radius far beyond the part fits as loosely. With plane_not_curved the
 // region is the plane; three rows of the fillet alone stay its cylinder.
 namespace {
-std::vector<uint32_t> allFaces(const Mesh& m) {
-  std::vector<uint32_t> all(m.numFaces());
-  for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
-  return all;
-}
+using test::allFaces;
 
 test::MeshBuilder plateWithFringe(int fillet_rows, bool plate) {
   test::MeshBuilder B;

@@ -1,6 +1,7 @@
 // Helpers for the typing tests: the §4 re-segmentation that the pipeline
-// hands to typing, and typing run on a scaled mesh.
+// hands to typing, typing run on a scaled mesh, and a mesh's face list.
 #pragma once
+#include <numeric>
 #include <vector>
 
 #include "cadseg/adjacency.h"
@@ -9,6 +10,13 @@
 #include "cadseg/typing.h"
 
 namespace cadseg::test {
+
+// Every face of m, in order (0 .. numFaces - 1).
+inline std::vector<uint32_t> allFaces(const Mesh& m) {
+  std::vector<uint32_t> all(m.numFaces());
+  std::iota(all.begin(), all.end(), 0u);
+  return all;
+}
 
 // As src/pipeline.cpp: §4 with every face sparse.
 inline Resegment sparseResegment(const SparseParams& sp = {}) {
