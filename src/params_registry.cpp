@@ -248,8 +248,9 @@ void typingParams(List& l) {
   l.pos(F(typing, fit_rel_tol), "--fit-rel-tol", {}, 1, {}, "typing: RMS tolerance relative to the region's size");
   l.pos(F(typing, max_dev_factor), "--fit-max-dev", {}, 1e3, {}, "typing: largest deviation allowed, times the tolerance");
   l.deg(F(typing, plane_normal_deg), "--plane-normal-deg", "typing: a plane's face normals within this angle");
-  l.boolean(F(typing, plane_not_curved), {},
-            "typing: a curved fit no closer to the vertices than the region's plane (within tolerance) types it a plane");
+  l.real(F(typing, plane_fringe_share), {}, {}, 0, 1, {},
+         "typing: a region its plane holds within tolerance, with less than this share of its area facing off that "
+         "plane, is that plane, whatever curved type fits (0 = off)");
   l.pos(F(typing, merge_factor), "--merge-factor", {}, 1e3, {},
         "typing: same-surface merge tolerance, times the fit tolerance");
   l.boolean(F(typing, merge), "--typing-merge", "typing: merge adjacent regions on the same surface");

@@ -38,14 +38,15 @@ struct TypingParams {
   // normals.
   double plane_normal_deg = 0.5;
   // A region that a curved type fits but whose plane holds its vertices
-  // within the tolerance above, with the faces whose normals agree with that
-  // plane (plane_normal_deg) holding most of its area, is that plane: a
-  // plane is every curved type's limit, and at fine densities a plane region
-  // keeps a fringe of its fillet's first row, which fails plane_normal_deg
-  // and left a cylinder of radius 100x the part fitting as well. A curved
-  // surface spanning more than twice plane_normal_deg has most of its
-  // normals off any plane.
-  bool plane_not_curved = true;
+  // within the tolerance above, with the faces whose normals are off that
+  // plane (beyond plane_normal_deg) holding less than this share of its
+  // area, is that plane: a plane is every curved type's limit, and at fine
+  // densities a plane region keeps a fringe of its fillet's first row,
+  // which fails plane_normal_deg and left a cylinder of radius 100x the part
+  // fitting as well. 0.5 ("most of the area agrees"): a curved surface
+  // spanning more than twice plane_normal_deg has most of its normals off
+  // any plane. Unitless, range [0, 1]; 0 disables.
+  double plane_fringe_share = 0.5;
   // Adjacent regions merge when every vertex of the smaller lies within
   // merge_factor x tolerance of the larger's primitive (the smaller may be
   // freeform: a fragment of the larger's surface).

@@ -46,8 +46,11 @@ double maxFacetSpan(const Mesh& m, const std::vector<uint32_t>& faces, const Pri
       rho[c] = std::hypot(x, y);
       far = std::max(far, rho[c]);
     }
-    // A corner on the axis (a cone's apex) has no angle around it.
-    const double near = 1e-3 * far;
+    // A corner on the axis (a cone's apex: there to float noise) has no
+    // angle around it. Not a tuning knob: the other corners of an apex
+    // facet lie a whole row out.
+    constexpr double kOnAxis = 1e-3;  // of the facet's farthest corner's distance
+    const double near = kOnAxis * far;
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
         if (rho[i] <= near || rho[j] <= near) continue;

@@ -18,8 +18,8 @@ bool accepts(const FitResult& f, double tol, const TypingParams& p);
 bool planeNormalsAgree(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Vec3& n, double max_deg);
 // Share of the faces' area whose normals are more than max_deg (degrees)
 // from n, either orientation: where a plane holds a region's vertices but
-// this is under a half, the region is that plane with a fringe
-// (TypingParams::plane_not_curved; a curved surface spanning more than
+// this is under plane_fringe_share, the region is that plane with a fringe
+// (TypingParams::plane_fringe_share; a curved surface spanning more than
 // 2 max_deg turns its normals away from any plane over most of its area).
 double offPlaneAreaShare(const FaceMetrics& fm, const std::vector<uint32_t>& faces, const Vec3& n, double max_deg);
 // Largest angle (degrees) a face's vertices span around a cylinder's or

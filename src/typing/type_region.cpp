@@ -121,12 +121,14 @@ Region typeFaces(const Mesh& m, const FaceMetrics& fm, const std::vector<uint32_
   // keeps a fringe of its fillet's first row, fails plane_normal_deg on it,
   // and a cylinder of radius 100x the part fits as well. Where the plane
   // holds the vertices and most of the area agrees with its normal, the
-  // region is that plane (TypingParams::plane_not_curved).
+  // region is that plane (TypingParams::plane_fringe_share).
   std::optional<bool> flat;
   auto flatter = [&] {
-    const std::optional<FitResult>& pl = fitOf(SurfaceType::Plane);
-    if (!p.plane_not_curved || !pl || !accepts(*pl, tol, p)) return false;
-    if (!flat) flat = offPlaneAreaShare(fm, faces, pl->prim.axis, p.plane_normal_deg) < 0.5;
+    if (!flat) {
+      const std::optional<FitResult>& pl = fitOf(SurfaceType::Plane);
+      flat = pl && accepts(*pl, tol, p) &&
+             offPlaneAreaShare(fm, faces, pl->prim.axis, p.plane_normal_deg) < p.plane_fringe_share;
+    }
     return *flat;
   };
   // A hint from §4 (a Gauss-map cylinder or cone) is kept when it still fits:

@@ -104,7 +104,7 @@ TEST(TypingTypeRegion, NarrowTorusBandTypesAsItsTorusFromTheConesAxis) {
 // row along one side (a cylinder r 3 tangent to it, the row turning 1.4
 // degrees, as at ~1M triangles): the plane holds the vertices within the
 // tolerance but the fringe fails plane_normal_deg, and a cylinder of a
-// radius far beyond the part fits as loosely. With plane_not_curved the
+// radius far beyond the part fits as loosely. With plane_fringe_share the
 // region is the plane; three rows of the fillet alone stay its cylinder.
 namespace {
 using test::allFaces;
@@ -137,7 +137,7 @@ TEST(TypingTypeRegion, APlaneWithAFringeOfItsFilletIsThePlane) {
   const FaceMetrics fm = faceMetrics(s);
   const std::vector<uint32_t> all = allFaces(s);
   TypingParams off;
-  off.plane_not_curved = false;
+  off.plane_fringe_share = 0;
   const Region before = typeFaces(s, fm, all, off);
   ASSERT_EQ(before.type, SurfaceType::Cylinder);
   EXPECT_GT(before.fit.radius, 10.0);  // the part is 1 long (scaled frame)
