@@ -232,6 +232,14 @@ void denseParams(List& l) {
          "cadseg §5.1: centroid lifts up to this share of r are taken to first order (0 = a second pass for each)");
   l.count(F(curvature, max_ball_faces), {}, 0, kCount, "faces",
           "cadseg §5.1: more triangles than this in a face's sphere shrink its r by sqrt 2 steps (0 = no cap)");
+  l.count(F(curvature, sample_min_ball_faces), {}, 0, kCount, "faces",
+          "cadseg §5.1: where a sphere holds about more triangles than this, H is computed on a grid of faces "
+          "and interpolated where smooth (0 = every face exactly)");
+  l.real(F(curvature, sample_spacing), {}, {}, 0.01, 1, "r", "cadseg §5.1: the sampling grid's cell, as a share of r");
+  l.real(F(curvature, sample_tolerance), {}, {}, 0, 10, "1/r",
+         "cadseg §5.1: the exact samples around a face may differ by this (times 1/r) for it to take their mean");
+  l.count(F(curvature, sample_min_group_faces), {}, 0, kCount, "faces",
+          "cadseg §5.1: dense groups of fewer faces than this are not sampled (every face exactly)");
   l.count(F(meanshift, max_seeds), {}, 1, kCount, "seeds",
           "cadseg §5.2: above this many points, seeds are 4-D bin means (the cap)");
   l.pos(F(meanshift, seed_cell), {}, {}, 100, "bandwidths", "cadseg §5.2: bin size in bandwidths");

@@ -53,6 +53,27 @@ struct CurvatureParams {
   // the shared data and its re-tessellations (bench/README.md).
   // 0 = no cap.
   size_t max_ball_faces = 256;
+  // Beyond the paper (Exact only): H sampled where it is far finer than the
+  // field. In a group of at least sample_min_group_faces faces whose sphere
+  // holds about more than sample_min_ball_faces triangles (π r² over the
+  // group's mean face area), the faces are binned in cells of
+  // sample_spacing · r; each cell's face nearest its centre (chosen among
+  // all of the group's faces: a face's H depends on the mesh and groups
+  // only) gets H exactly, and every other face the weighted mean of those
+  // within 2 cells whose normals lie within 60° of its own, unless they
+  // are fewer than 3 or differ by more than sample_tolerance / r (a
+  // boundary, a crease, a change of radius): then its own H exactly.
+  // Smaller groups cost little, and their boundaries, where a smoothed H
+  // moves §5.2's modes, are much of them. At ~1M, 0.6-0.75x the curvature
+  // time; the shared data unchanged (bench/README.md).
+  // sample_min_ball_faces: triangles, default 32, 0 = every face exactly;
+  // sample_spacing: share of r, (0.01, 1], default 0.5;
+  // sample_tolerance: H · r, [0, 10], default 0.25;
+  // sample_min_group_faces: faces, default 3000.
+  size_t sample_min_ball_faces = 32;
+  double sample_spacing = 0.5;
+  double sample_tolerance = 0.25;
+  size_t sample_min_group_faces = 3000;
   int threads = 0;           // 0 = all cores; results identical for any count
   ProgressMonitor* monitor = nullptr;  // not a parameter: segment() sets it (progress.h)
 };

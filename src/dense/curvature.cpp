@@ -1,6 +1,8 @@
 // Paper §5.1: integral-invariant mean curvature at face barycentres,
 // H(P) = (2πr² − A_in(r, P)) / (πr³), r = β_r · l_r (shrunk where more
-// than CurvatureParams::max_ball_faces triangles meet the sphere).
+// than CurvatureParams::max_ball_faces triangles meet the sphere; sampled
+// and interpolated where it is smooth and far finer than the field:
+// CurvatureParams::sample_min_ball_faces).
 //
 // How A_in is computed (documented choice; the paper subdivides the sphere
 // into 80 spherical triangles and refines the crossing ones three times,
@@ -37,6 +39,7 @@
 #include "cadseg/progress.h"
 #include "dense/bvh.h"
 #include "dense/curvature_paper.h"
+#include "dense/curvature_sample.h"
 #include "dense/solid_angle.h"
 
 namespace cadseg {
@@ -262,15 +265,46 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   std::vector<double> H(faces.size(), 0.0);
   if (faces.empty()) return H;
   const bool paper = params.method == CurvatureMethod::PaperSphere;
-  // Reach of each face's queries: 2r (paper: the sphere points' nearest
-  // triangles), r (1 + max_lift) (exact).
-  std::vector<double> reach(faces.size());
-  for (size_t i = 0; i < faces.size(); ++i)
-    reach[i] = params.beta_r * ls.of(group[faces[i]]) * (paper ? 2.0 : 1.0 + params.max_lift);
-  const dense::TriangleBvh bvh(scaled, facesWithinReach(scaled, fm, faces, reach));
+  std::vector<double> radius(ls.sum.size());
+  std::vector<size_t> members(ls.sum.size());
+  for (size_t g = 0; g < radius.size(); ++g) {
+    radius[g] = params.beta_r * ls.of(int32_t(g));
+    members[g] = ls.count[g] / 3;
+  }
+  dense::SamplePlan plan = paper ? dense::SamplePlan{} : dense::samplePlan(fm, group, radius, members, params);
+  // The representatives of the groups of the sampled faces asked for.
+  std::vector<uint32_t> needed;
+  if (!plan.reps.empty()) {
+    std::vector<uint8_t> wanted(plan.cell.size(), 0);
+    for (uint32_t f : faces)
+      if (plan.sampled(fm, group, f)) wanted[group[f]] = 1;
+    for (uint32_t e = 0; e < plan.reps.size(); ++e)
+      if (wanted[plan.reps[e].first.g]) needed.push_back(e);
+  }
+  // Reach of each query (the faces', then the representatives'): 2r
+  // (paper: the sphere points' nearest triangles), r (1 + max_lift) (exact).
+  std::vector<uint32_t> queried = faces;
+  for (uint32_t e : needed) queried.push_back(plan.reps[e].second);
+  std::vector<double> reach(queried.size());
+  for (size_t i = 0; i < queried.size(); ++i)
+    reach[i] = params.beta_r * ls.of(group[queried[i]]) * (paper ? 2.0 : 1.0 + params.max_lift);
+  const dense::TriangleBvh bvh(scaled, facesWithinReach(scaled, fm, queried, reach));
+  std::vector<uint32_t>().swap(queried);
   if (paper && (params.refine_depth < 0 || params.refine_depth > 8))
     throw Error("meanCurvature: refine_depth must be between 0 and 8 (paper: 3)");
   const dense::PseudoNormals pn = paper ? dense::pseudoNormals(scaled, adj, fm.normal) : dense::PseudoNormals{};
+
+  const int threads = params.threads > 0 ? params.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, needed.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
+      BallScratch sc;
+      for (size_t k = range.begin(); k < range.end(); ++k) {
+        const uint32_t e = needed[k], f = plan.reps[e].second;
+        plan.H[e] = exactH(scaled, fm, bvh, f, params.beta_r * ls.of(group[f]), params, sc);
+      }
+    });
+  });
 
   auto work = [&](const tbb::blocked_range<size_t>& range) {
     if (params.monitor) params.monitor->add("curvature", range.size(), faces.size());  // may throw Cancelled
@@ -281,7 +315,12 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       const double r = params.beta_r * ls.of(group[f]);
       if (!(r > 0)) continue;
       if (!paper) {
-        H[i] = exactH(scaled, fm, bvh, f, r, params, sc);
+        double h = NAN;
+        if (!plan.reps.empty() && plan.sampled(fm, group, f)) {
+          const size_t e = plan.find(plan.key(fm.centroid(f), group[f]));
+          h = (e != SIZE_MAX && plan.reps[e].second == f) ? plan.H[e] : dense::interpolatedH(fm, group, plan, f, r, params);
+        }
+        H[i] = std::isnan(h) ? exactH(scaled, fm, bvh, f, r, params, sc) : h;
         continue;
       }
       // Nearest-triangle inside test needs the triangles within reach of
@@ -295,10 +334,8 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
       H[i] = std::isfinite(hp) ? hp : 0.0;
     }
   };
-  // Each face's value depends on nothing but the mesh: identical for any
-  // thread count and any partition.
-  const int threads = params.threads > 0 ? params.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
+  // Each face's value depends on nothing but the mesh and the groups:
+  // identical for any thread count, partition or subset of faces asked for.
   arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, faces.size(), 256), work); });
   return H;
 }
