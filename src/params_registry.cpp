@@ -304,6 +304,8 @@ void typingParams(List& l) {
   l.boolean(F(typing, split_planes), {},
             "typing: near last, a plane region that falls into pieces each exactly planar (exact_type_tol) but is not "
             "one exact plane is split into them (planes a fraction of a degree apart)");
+  l.boolean(F(typing, split_two_facet_curves), {},
+            "cadseg typing: a cylinder or cone of exactly two exact planes that no neighbour meets smoothly is those planes");
   l.boolean(F(typing, claim_exact), {},
             "typing: last, a region exact to CAD precision takes the faces of inexact neighbours that lie on its "
             "surface (a hole's rim left in a loosely fitted neighbour at high density)");

@@ -147,6 +147,15 @@ struct TypingParams {
   // (more: a gently curved surface with flat quads, left whole). Needs
   // exact_type_tol > 0.
   bool split_planes = true;
+  // Last, with split_planes: a cylinder or cone region whose faces fall
+  // into exactly two pieces, each on a plane of its own to CAD precision,
+  // is those two planes unless a neighbour meets it smoothly (a face beside
+  // it turning at most the two planes' angle from it: a blend's facets meet
+  // the surfaces beside it at about half their turn, more of the same
+  // cylinder continues a facet). Two facets fit a cylinder exactly whatever
+  // they are (three parallel lines lie on one), so only that smooth
+  // continuation says they are a curve.
+  bool split_two_facet_curves = true;
   // Last: a final region whose surface fits it to CAD precision (RMS at most
   // exact_type_tol, every vertex within max_dev_factor x that; more than
   // tiny_region_faces faces; a curved surface determined by its vertices:

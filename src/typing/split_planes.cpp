@@ -4,9 +4,12 @@
 // a tenth of a degree apart end in one plane region. A CAD tessellation's
 // plane faces are coplanar to float noise, so a final plane region that its
 // plane does not fit to that precision, but whose faces fall into pieces
-// that each lie exactly on a plane of their own, is those planes. Runs after
-// the refit, on the final regions; renumbers them by first face.
+// that each lie exactly on a plane of their own, is those planes. So is a
+// cylinder or cone of exactly two such planes that no neighbour meets
+// smoothly (two facets fit a cylinder exactly, whatever they are). Runs
+// after the refit, on the final regions; renumbers them by first face.
 #include <algorithm>
+#include <cmath>
 
 #include "typing/accept.h"
 #include "typing/passes.h"
@@ -109,6 +112,47 @@ Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, s
   return done(std::move(out));
 }
 
+// Angle (radians) between unit vectors a and b.
+double angleOf(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(dot(a, b), -1.0, 1.0)); }
+
+// The two exact plane pieces of a cylinder or cone region that no neighbour
+// meets smoothly (TypingParams::split_two_facet_curves), or empty. label:
+// scratch as for exactPlanePieces.
+Pieces twoFacetPlanes(const Context& cx, const Region& r, std::vector<int32_t>& label) {
+  const TypingParams& p = cx.p;
+  const double exact = p.exact_type_tol;
+  Pieces pieces = piecesOf(cx, r.faces, label, p.max_dev_factor * exact);
+  auto done = [&](Pieces result) {
+    for (uint32_t f : r.faces) label[f] = -1;
+    return result;
+  };
+  if (pieces.size() != 2) return done({});
+  Vec3 normal[2];
+  for (int i = 0; i < 2; ++i) {
+    if (pieces[i].size() == 1) {
+      normal[i] = cx.fm.normal[pieces[i][0]];
+      continue;
+    }
+    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, sampleFaces(cx.m, cx.fm, pieces[i]), Vec3{});
+    if (!fit || !accepts(*fit, exact, p)) return done({});
+    normal[i] = fit->prim.axis;
+  }
+  if (normal[0] == Vec3{} || normal[1] == Vec3{}) return done({});
+  const double turn = std::min(angleOf(normal[0], normal[1]), angleOf(normal[0], normal[1] * -1.0));
+  // A neighbour face turning at most that much from the region's face
+  // beside it continues the surface (a blend's next surface, or more of
+  // the same cylinder).
+  bool smooth = false;
+  for (uint32_t f : r.faces) {
+    if (cx.fm.normal[f] == Vec3{}) continue;
+    cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
+      if (!smooth && label[g] == -1 && !(cx.fm.normal[g] == Vec3{}) && angleOf(cx.fm.normal[f], cx.fm.normal[g]) <= turn)
+        smooth = true;
+    });
+  }
+  return done(smooth ? Pieces{} : std::move(pieces));
+}
+
 }  // namespace
 
 void splitPlanes(const Context& cx, State& st) {
@@ -117,6 +161,15 @@ void splitPlanes(const Context& cx, State& st) {
   std::vector<Region> out;
   bool changed = false;
   for (Region& r : regions) {
+    const bool curved = r.type == SurfaceType::Cylinder || r.type == SurfaceType::Cone;
+    if (curved && cx.p.split_two_facet_curves) {
+      Pieces pieces = twoFacetPlanes(cx, r, label);
+      if (pieces.size() == 2) {
+        changed = true;
+        for (std::vector<uint32_t>& piece : pieces) out.push_back(cx.type(piece));
+        continue;
+      }
+    }
     if (r.type != SurfaceType::Plane || r.faces.size() < 4) {
       out.push_back(std::move(r));
       continue;

@@ -38,13 +38,15 @@ double typeAccuracy(const std::string& name, const PipelineParams& p) {
 
 // The shipped mesh of a part whose fine fillets (one strip per facet) ran
 // between two planes: type_acc 0.78 with the pairwise chain, 0.95 now.
-// Typing's plane_fringe_share is off for the pairwise run: it types most of
-// the chain's planes right on its own (0.964), which is not what this tests.
+// Typing's plane_fringe_share and split_two_facet_curves are off for the
+// pairwise run: each types most of the chain's planes right on its own
+// (0.964, 0.935), which is not what this tests.
 TEST(SparseRegions, FineFilletStripsDoNotJoinThePlanesAtTheirEnds) {
   if (!test::haveData()) GTEST_SKIP() << "no shared data";
   PipelineParams pairwise;
   pairwise.sparse.coplanar_facet_deg = 0;  // the pairwise chain alone
   pairwise.typing.plane_fringe_share = 0;
+  pairwise.typing.split_two_facet_curves = false;
   EXPECT_GE(typeAccuracy("voron_trident__corner_ptfe_plate", {}), 0.94);
   EXPECT_LE(typeAccuracy("voron_trident__corner_ptfe_plate", pairwise), 0.80);
 }
