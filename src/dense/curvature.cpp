@@ -298,6 +298,7 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, needed.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
+      if (params.monitor) params.monitor->poll();  // may throw Cancelled
       BallScratch sc;
       for (size_t k = range.begin(); k < range.end(); ++k) {
         const uint32_t e = needed[k], f = plan.reps[e].second;
@@ -318,7 +319,8 @@ std::vector<double> meanCurvature(const Mesh& scaled, const Adjacency& adj, cons
         double h = NAN;
         if (!plan.reps.empty() && plan.sampled(fm, group, f)) {
           const size_t e = plan.find(plan.key(fm.centroid(f), group[f]));
-          h = (e != SIZE_MAX && plan.reps[e].second == f) ? plan.H[e] : dense::interpolatedH(fm, group, plan, f, r, params);
+          const bool rep = e != SIZE_MAX && plan.reps[e].second == f;
+          h = rep ? plan.H[e] : dense::interpolatedH(fm, group, plan, f, r, params);
         }
         H[i] = std::isnan(h) ? exactH(scaled, fm, bvh, f, r, params, sc) : h;
         continue;

@@ -146,8 +146,8 @@ Pieces twoFacetPlanes(const Context& cx, const Region& r, std::vector<int32_t>& 
   for (uint32_t f : r.faces) {
     if (cx.fm.normal[f] == Vec3{}) continue;
     cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
-      if (!smooth && label[g] == -1 && !(cx.fm.normal[g] == Vec3{}) && angleOf(cx.fm.normal[f], cx.fm.normal[g]) <= turn)
-        smooth = true;
+      if (smooth || label[g] != -1 || cx.fm.normal[g] == Vec3{}) return;
+      smooth = angleOf(cx.fm.normal[f], cx.fm.normal[g]) <= turn;
     });
   }
   return done(smooth ? Pieces{} : std::move(pieces));

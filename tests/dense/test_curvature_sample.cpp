@@ -58,7 +58,8 @@ TEST(DenseCurvatureSample, SmoothCurvatureIsSampledWithinItsTolerance) {
   }
   err_s /= double(m.numFaces());
   err_e /= double(m.numFaces());
-  std::printf("[curvature] sampled torus: %zu of %zu faces sampled, |dH| r <= %.3g, mean |H - H0| r %.4f (exact %.4f)\n",
+  std::printf("[curvature] sampled torus: %zu of %zu faces sampled, |dH| r <= %.3g, "
+              "mean |H - H0| r %.4f (exact %.4f)\n",
               changed, m.numFaces(), worst, err_s, err_e);
   EXPECT_GT(changed, m.numFaces() / 2);
   EXPECT_LE(worst, sampled.sample_tolerance);
