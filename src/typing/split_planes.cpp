@@ -61,6 +61,14 @@ Pieces piecesOf(const Context& cx, const std::vector<uint32_t>& faces, std::vect
   return pieces;
 }
 
+// The plane of a piece of two or more faces when it holds them to CAD
+// precision (exact_type_tol), else nothing.
+std::optional<Primitive> exactPlaneOf(const Context& cx, const std::vector<uint32_t>& piece) {
+  const std::optional<FitResult> fit = fitType(SurfaceType::Plane, sampleFaces(cx.m, cx.fm, piece), Vec3{});
+  if (!fit || !accepts(*fit, cx.p.exact_type_tol, cx.p)) return std::nullopt;
+  return fit->prim;
+}
+
 // The exact plane pieces of a plane region's faces (ascending face ids,
 // pieces by first face), or empty when the region is one plane to CAD
 // precision or does not fall into such pieces. label: scratch, per mesh face,
@@ -87,9 +95,9 @@ Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, s
   if (multi < 2 || lone > p.tiny_region_faces) return done({});
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (pieces[i].size() < 2) continue;
-    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, sampleFaces(cx.m, cx.fm, pieces[i]), Vec3{});
-    if (!fit || !accepts(*fit, exact, p)) return done({});
-    plane[i] = fit->prim;
+    const std::optional<Primitive> pl = exactPlaneOf(cx, pieces[i]);
+    if (!pl) return done({});
+    plane[i] = *pl;
   }
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (pieces[i].size() != 1) continue;
@@ -112,16 +120,11 @@ Pieces exactPlanePieces(const Context& cx, const std::vector<uint32_t>& faces, s
   return done(std::move(out));
 }
 
-// Angle (radians) between unit vectors a and b.
-double angleOf(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(dot(a, b), -1.0, 1.0)); }
-
 // The two exact plane pieces of a cylinder or cone region that no neighbour
 // meets smoothly (TypingParams::split_two_facet_curves), or empty. label:
 // scratch as for exactPlanePieces.
 Pieces twoFacetPlanes(const Context& cx, const Region& r, std::vector<int32_t>& label) {
-  const TypingParams& p = cx.p;
-  const double exact = p.exact_type_tol;
-  Pieces pieces = piecesOf(cx, r.faces, label, p.max_dev_factor * exact);
+  Pieces pieces = piecesOf(cx, r.faces, label, cx.p.max_dev_factor * cx.p.exact_type_tol);
   auto done = [&](Pieces result) {
     for (uint32_t f : r.faces) label[f] = -1;
     return result;
@@ -133,12 +136,12 @@ Pieces twoFacetPlanes(const Context& cx, const Region& r, std::vector<int32_t>& 
       normal[i] = cx.fm.normal[pieces[i][0]];
       continue;
     }
-    const std::optional<FitResult> fit = fitType(SurfaceType::Plane, sampleFaces(cx.m, cx.fm, pieces[i]), Vec3{});
-    if (!fit || !accepts(*fit, exact, p)) return done({});
-    normal[i] = fit->prim.axis;
+    const std::optional<Primitive> pl = exactPlaneOf(cx, pieces[i]);
+    if (!pl) return done({});
+    normal[i] = pl->axis;
   }
   if (normal[0] == Vec3{} || normal[1] == Vec3{}) return done({});
-  const double turn = std::min(angleOf(normal[0], normal[1]), angleOf(normal[0], normal[1] * -1.0));
+  const double turn = std::min(angleBetween(normal[0], normal[1]), angleBetween(normal[0], normal[1] * -1.0));
   // A neighbour face turning at most that much from the region's face
   // beside it continues the surface (a blend's next surface, or more of
   // the same cylinder).
@@ -147,7 +150,7 @@ Pieces twoFacetPlanes(const Context& cx, const Region& r, std::vector<int32_t>& 
     if (cx.fm.normal[f] == Vec3{}) continue;
     cx.adj.forEachNeighbour(f, [&](uint32_t g, uint32_t, uint32_t) {
       if (smooth || label[g] != -1 || cx.fm.normal[g] == Vec3{}) return;
-      smooth = angleOf(cx.fm.normal[f], cx.fm.normal[g]) <= turn;
+      smooth = angleBetween(cx.fm.normal[f], cx.fm.normal[g]) <= turn;
     });
   }
   return done(smooth ? Pieces{} : std::move(pieces));
